@@ -1,0 +1,78 @@
+# liggghts-mcg: LIGGGHTS-PUBLIC 3.8.0 with the multi-level coarse-graining plugin compiled in.
+#
+#   cmake -S . -B build [-DLIGGGHTS_SOURCE_DIR=<LIGGGHTS-PUBLIC 3.x tree>]
+#   cmake --build build -j2
+#
+# Without LIGGGHTS_SOURCE_DIR the build takes Debian's source tarball from the cache that
+# scripts/setup (scripts/fetch-liggghts) fills. Either way LIGGGHTS is copied into the build
+# directory (the user's tree is never modified), the project's compatibility patches from
+# scripts/patches/ are applied to that copy, and the plugin styles from src-plugin/liggghts/ are
+# dropped flat into it so that LIGGGHTS' Make.sh registers them.
+cmake_minimum_required(VERSION 3.18)
+project(liggghts_mcg VERSION 0.1.0 LANGUAGES C CXX)
+
+set(LIGGGHTS_SOURCE_DIR "" CACHE PATH "LIGGGHTS-PUBLIC 3.x tree to build (default: Debian's 3.8.0 source tarball from the cache)")
+if(DEFINED ENV{LIGGGHTS_MCG_CACHE})
+  set(_cache_default "$ENV{LIGGGHTS_MCG_CACHE}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(_cache_default "$ENV{XDG_CACHE_HOME}/liggghts-mcg")
+else()
+  set(_cache_default "$ENV{HOME}/.cache/liggghts-mcg")
+endif()
+set(MCG_CACHE_DIR "${_cache_default}" CACHE PATH "where scripts/fetch-liggghts keeps the LIGGGHTS source tarball")
+option(MCG_BUILD_TESTS "build the unit tests and register the CTest suite" ON)
+
+set(MCG_LIGGGHTS_TARBALL "liggghts_3.8.0+repack1.orig.tar.xz")
+set(MCG_LIGGGHTS_SHA256 "c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "build type" FORCE)
+endif()
+# Upstream LIGGGHTS' own flags (-O2 -funroll-loops -fstrict-aliasing), measured faster than
+# Debian's binary; warnings of the LIGGGHTS core are not ours to fix.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -funroll-loops -fstrict-aliasing -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  # base_dir makes cache hits independent of where the checkout lies.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_BINARY_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+  message(STATUS "liggghts-mcg: using ccache ${CCACHE_PROGRAM}")
+endif()
+
+find_package(MPI REQUIRED COMPONENTS C)
+
+include(scripts/cmake/LiggghtsTree.cmake)
+mcg_prepare_liggghts_tree(LIGGGHTS_SRC)   # sets LIGGGHTS_SRC to the private, patched src/
+
+# ---------------------------------------------------------------- LIGGGHTS + plugin
+file(GLOB LIGGGHTS_SOURCES CONFIGURE_DEPENDS "${LIGGGHTS_SRC}/*.cpp")
+list(REMOVE_ITEM LIGGGHTS_SOURCES "${LIGGGHTS_SRC}/main.cpp")
+
+add_library(liggghts_obj OBJECT ${LIGGGHTS_SOURCES})
+target_include_directories(liggghts_obj PUBLIC "${LIGGGHTS_SRC}" "${CMAKE_SOURCE_DIR}/src-plugin/physics")
+target_compile_definitions(liggghts_obj PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX LAMMPS_GZIP)
+target_compile_options(liggghts_obj PRIVATE -w)
+target_link_libraries(liggghts_obj PUBLIC MPI::MPI_C)
+set_target_properties(liggghts_obj PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
+
+add_library(liggghts_shared SHARED $<TARGET_OBJECTS:liggghts_obj>)
+target_link_libraries(liggghts_shared PUBLIC MPI::MPI_C)
+target_include_directories(liggghts_shared PUBLIC "${LIGGGHTS_SRC}" "${CMAKE_SOURCE_DIR}/src-plugin/physics")
+target_compile_definitions(liggghts_shared PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+set_target_properties(liggghts_shared PROPERTIES OUTPUT_NAME liggghts_mcg)
+
+add_executable(liggghts "${LIGGGHTS_SRC}/main.cpp" $<TARGET_OBJECTS:liggghts_obj>)
+target_include_directories(liggghts PRIVATE "${LIGGGHTS_SRC}")
+target_compile_definitions(liggghts PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+target_compile_options(liggghts PRIVATE -w)
+target_link_libraries(liggghts PRIVATE MPI::MPI_C)
+set_target_properties(liggghts PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+
+# ---------------------------------------------------------------- tests
+if(MCG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

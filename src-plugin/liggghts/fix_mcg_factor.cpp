@@ -1,0 +1,334 @@
+/* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS. */
+
+#include "fix_mcg_factor.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <algorithm>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static bool is_number(const char *s)
+{
+  char *end = NULL;
+  strtod(s, &end);
+  return end != s && *end == '\0';
+}
+
+static const double FACTOR_TOL = 1e-6;  // relative: D/d_p within this of 1 counts as 1
+
+/* ---------------------------------------------------------------------- */
+
+FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg),
+  fix_factor_(NULL),
+  levels_(FACTOR_TOL),
+  version_(0),
+  max_levels_(16),
+  level_(NULL),
+  nmax_level_(0),
+  tally_step_(-1),
+  n_entities_(0.0),
+  n_represented_(0.0)
+{
+  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
+    error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
+  if (igroup != 0)
+    error->fix_error(FLERR, this, "must be applied to group 'all': every entity has a factor");
+
+  const int ntypes = atom->ntypes;
+  dp_.assign(ntypes + 1, 0.0);
+  int iarg = 3;
+  bool have_dp = false;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "dp") == 0) {
+      // one value for all types, or one per type
+      int n = 0;
+      while (iarg + 1 + n < narg && is_number(arg[iarg + 1 + n])) ++n;
+      if (n != 1 && n != ntypes) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "keyword 'dp' expects 1 or %d (number of atom types) primary diameters, got %d", ntypes, n);
+        error->fix_error(FLERR, this, msg);
+      }
+      for (int t = 1; t <= ntypes; ++t) {
+        const char *s = arg[iarg + 1 + (n == 1 ? 0 : t - 1)];
+        dp_[t] = force->numeric(FLERR, s);
+        if (!(dp_[t] > 0.0)) {
+          char msg[200];
+          snprintf(msg, sizeof msg, "primary diameter 'dp' of type %d must be > 0, got '%s'", t, s);
+          error->fix_error(FLERR, this, msg);
+        }
+      }
+      have_dp = true;
+      iarg += 1 + n;
+    } else if (strcmp(arg[iarg], "max_levels") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'max_levels' needs a value");
+      max_levels_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (max_levels_ < 1 || max_levels_ > 256) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'max_levels' must be in 1..256, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else {
+      char msg[200];
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, max_levels)", arg[iarg]);
+      error->fix_error(FLERR, this, msg);
+    }
+  }
+  if (!have_dp) error->fix_error(FLERR, this, "keyword 'dp' (primary particle diameter per type) is required");
+
+  min_mass_.assign((ntypes + 1) * max_levels_, 0.0);
+  count_.assign(max_levels_, 0.0);
+  represented_.assign(max_levels_, 0.0);
+
+  // thermo: f_ID[1..5]; f_ID[level][1..3]
+  vector_flag = 1;
+  size_vector = 5;
+  array_flag = 1;
+  size_array_rows = max_levels_;
+  size_array_cols = 3;
+  global_freq = 1;
+  extvector = 0;
+  extarray = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixMcgFactor::~FixMcgFactor()
+{
+  memory->destroy(level_);
+}
+
+/* ----------------------------------------------------------------------
+   the factor lives in a fix property/atom 'cgFactor' (0 = not yet assigned)
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::post_create()
+{
+  fix_factor_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style, false));
+  if (!fix_factor_) {
+    const char *fixarg[9] = {"cgFactor", "all", "property/atom", "cgFactor", "scalar",
+                             "yes" /*restart*/, "yes" /*ghost*/, "no" /*reverse*/, "0."};
+    fix_factor_ = modify->add_fix_property_atom(9, const_cast<char **>(fixarg), style);
+  }
+}
+
+double *FixMcgFactor::factor() const { return fix_factor_->vector_atom; }
+
+/* ---------------------------------------------------------------------- */
+
+int FixMcgFactor::setmask()
+{
+  return PRE_NEIGHBOR;
+}
+
+void FixMcgFactor::init()
+{
+  fix_factor_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
+}
+
+void FixMcgFactor::setup_pre_neighbor() { refresh(true); }
+void FixMcgFactor::pre_neighbor() { refresh(false); }
+
+/* ----------------------------------------------------------------------
+   after exchange and borders: give new atoms their factor, learn new levels,
+   fill the level index of local and ghost atoms
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::refresh(bool setup)
+{
+  double *const l = fix_factor_->vector_atom;
+  const double *const radius = atom->radius;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+
+  int nassigned = 0;
+  std::vector<double> unknown;
+  for (int i = 0; i < nlocal; ++i) {
+    if (l[i] <= 0.0) {
+      double f = 2.0 * radius[i] / dp_[type[i]];
+      if (f < 1.0 - FACTOR_TOL) {
+        char msg[300];
+        snprintf(msg, sizeof msg,
+                 "Fix mcg/factor: atom %d of type %d has diameter %g, below the primary diameter dp = %g of its "
+                 "type (factor %g < 1). Check 'dp' or the insertion's size distribution.",
+                 (int)atom->tag[i], type[i], 2.0 * radius[i], dp_[type[i]], f);
+        error->one(FLERR, msg);
+      }
+      if (f < 1.0) f = 1.0;
+      const int k = levels_.find(f);
+      l[i] = k >= 0 ? levels_.factor(k) : f;  // snap to a known level
+      ++nassigned;
+    }
+    if (levels_.find(l[i]) < 0 &&
+        std::find(unknown.begin(), unknown.end(), l[i]) == unknown.end())
+      unknown.push_back(l[i]);
+  }
+
+  int flags[2] = {nassigned, (int)unknown.size()}, all[2];
+  MPI_Allreduce(flags, all, 2, MPI_INT, MPI_SUM, world);
+  if (all[1] > 0) add_levels(unknown);
+  if (all[0] > 0 || all[1] > 0) {
+    // snap local atoms to the level values, then send them again: ghosts were packed
+    // in borders() before the factor was known
+    for (int i = 0; i < nlocal; ++i) l[i] = levels_.factor(levels_.find(l[i]));
+    fix_factor_->do_forward_comm();
+    refresh_min_mass();
+  } else if (setup) {
+    refresh_min_mass();
+  }
+
+  const int nall = nlocal + atom->nghost;
+  if (atom->nmax > nmax_level_) grow_level(atom->nmax);
+  for (int i = 0; i < nall; ++i) {
+    const int k = levels_.find(l[i]);
+    if (k < 0) error->one(FLERR, "Fix mcg/factor: internal error: ghost atom with an unknown factor level");
+    level_[i] = k;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   make factors known to all ranks (collective); the order is rank-independent
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::add_levels(const std::vector<double> &local_new)
+{
+  int n = (int)local_new.size();
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int p = 0; p < comm->nprocs; ++p) { displs[p] = total; total += counts[p]; }
+  if (total == 0) return;
+  std::vector<double> all(total);
+  MPI_Allgatherv(const_cast<double *>(local_new.data()), n, MPI_DOUBLE, all.data(), counts.data(),
+                 displs.data(), MPI_DOUBLE, world);
+  const int added = levels_.insert_batch(all);
+  if (added == 0) return;
+  if (levels_.size() > max_levels_) {
+    char msg[300];
+    snprintf(msg, sizeof msg,
+             "Fix mcg/factor: %d distinct CG factors present, more than max_levels = %d. A continuous size "
+             "distribution gives one level per size: use a few discrete sizes, or raise max_levels.",
+             levels_.size(), max_levels_);
+    error->all(FLERR, msg);
+  }
+  ++version_;
+  if (comm->me == 0) {
+    char line[512];
+    int m = snprintf(line, sizeof line, "mcg/factor: %d factor level(s):", levels_.size());
+    for (int k = 0; k < levels_.size() && m < (int)sizeof line - 16; ++k)
+      m += snprintf(line + m, sizeof line - m, " %.6g", levels_.factor(k));
+    if (screen) fprintf(screen, "%s\n", line);
+    if (logfile) fprintf(logfile, "%s\n", line);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMcgFactor::refresh_min_mass()
+{
+  const int ntypes = atom->ntypes;
+  const int nlev = levels_.size();
+  std::vector<double> local((ntypes + 1) * max_levels_, 1e300), global(local.size());
+  const double *const l = fix_factor_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int k = levels_.find(l[i]);
+    double &m = local[atom->type[i] * max_levels_ + k];
+    m = std::min(m, atom->rmass[i]);
+  }
+  MPI_Allreduce(local.data(), global.data(), (int)local.size(), MPI_DOUBLE, MPI_MIN, world);
+  for (size_t k = 0; k < global.size(); ++k) min_mass_[k] = global[k] < 1e299 ? global[k] : 0.0;
+  (void)nlev;
+}
+
+double FixMcgFactor::min_mass(int type, int lev) const
+{
+  return min_mass_[type * max_levels_ + lev];
+}
+
+void FixMcgFactor::grow_level(int n)
+{
+  memory->destroy(level_);
+  memory->create(level_, n, "mcg/factor:level");
+  nmax_level_ = n;
+}
+
+/* ----------------------------------------------------------------------
+   thermo output
+   vector: 1 entities, 2 represented primary particles (sum of l^3), 3 levels,
+           4 smallest factor present, 5 largest factor present
+   array:  row k (one per level, in order of appearance): factor, entities, represented
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::tally()
+{
+  if (tally_step_ == update->ntimestep) return;
+  tally_step_ = update->ntimestep;
+  const int nlev = levels_.size();
+  std::vector<double> local(nlev, 0.0), global(nlev, 0.0);
+  const double *const l = fix_factor_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int k = levels_.find(l[i]);
+    if (k >= 0) local[k] += 1.0;
+  }
+  if (nlev) MPI_Allreduce(local.data(), global.data(), nlev, MPI_DOUBLE, MPI_SUM, world);
+  n_entities_ = n_represented_ = 0.0;
+  std::fill(count_.begin(), count_.end(), 0.0);
+  std::fill(represented_.begin(), represented_.end(), 0.0);
+  for (int k = 0; k < nlev && k < max_levels_; ++k) {
+    count_[k] = global[k];
+    represented_[k] = global[k] * levels_.represented(k);
+    n_entities_ += count_[k];
+    n_represented_ += represented_[k];
+  }
+}
+
+double FixMcgFactor::compute_vector(int n)
+{
+  tally();
+  switch (n) {
+    case 0: return n_entities_;
+    case 1: return n_represented_;
+    case 2: return levels_.size();
+    case 3:
+    case 4: {
+      double lo = 0.0, hi = 0.0;
+      bool any = false;
+      for (int k = 0; k < levels_.size() && k < max_levels_; ++k) {
+        if (count_[k] <= 0.0) continue;
+        const double f = levels_.factor(k);
+        if (!any) { lo = hi = f; any = true; }
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
+      return n == 3 ? lo : hi;
+    }
+  }
+  return 0.0;
+}
+
+double FixMcgFactor::compute_array(int row, int col)
+{
+  tally();
+  if (row >= levels_.size()) return 0.0;
+  switch (col) {
+    case 0: return levels_.factor(row);
+    case 1: return count_[row];
+    case 2: return represented_[row];
+  }
+  return 0.0;
+}

@@ -1,0 +1,189 @@
+/* liggghts-mcg: per-(factor pair, type pair) contact coefficients.  GPL-2.0-or-later.
+
+   Owned by each CG-aware contact model instance (pair style or one wall fix). Reads the
+   primary-particle properties kn, kt, coefficientRestitution, coefficientFriction (fix
+   property/global, peratomtypepair), and builds the table of scaled coefficients for every
+   factor level known to fix mcg/factor, through physics/cg_scaling.h. The table is rebuilt
+   only when a level appears (levels_version), never per contact; then the shortest
+   collision time over the levels present is reported and the time step checked. */
+#ifndef MCG_CONTACT_TABLE_H
+#define MCG_CONTACT_TABLE_H
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_mcg_factor.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "modify.h"
+#include "pointers.h"
+#include "property_registry.h"
+#include "update.h"
+
+#include "cg_scaling.h"
+
+namespace LIGGGHTS_MCG {
+
+using namespace LAMMPS_NS;
+
+class ContactTable : protected Pointers {
+ public:
+  ContactTable(LAMMPS *lmp, bool is_wall) :
+    Pointers(lmp), is_wall_(is_wall), fix_(NULL), nt1_(0), nlev_(0), version_(-1),
+    scaling_(mcg::Scaling::Off), dt_fraction_(0.1)
+  {}
+
+  /* at init: read and check the primary properties; find the factor fix */
+  void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller)
+  {
+    scaling_ = s;
+    dt_fraction_ = dt_fraction;
+    caller_ = caller;
+    const int nt = registry.max_type();
+    nt1_ = nt + 1;
+    FixPropertyGlobal *kn = property(registry, "kn", nt);
+    FixPropertyGlobal *kt = property(registry, "kt", nt);
+    FixPropertyGlobal *e = property(registry, "coefficientRestitution", nt);
+    FixPropertyGlobal *mu = property(registry, "coefficientFriction", nt);
+    primary_.assign(nt1_ * nt1_, mcg::ContactParams());
+    for (int i = 1; i <= nt; ++i)
+      for (int j = 1; j <= nt; ++j) {
+        mcg::ContactParams &p = primary_[i * nt1_ + j];
+        p.kn = kn->compute_array(i - 1, j - 1) / force->nktv2p;
+        p.kt = kt->compute_array(i - 1, j - 1) / force->nktv2p;
+        p.e = e->compute_array(i - 1, j - 1);
+        p.mu = mu->compute_array(i - 1, j - 1);
+        check(p.kn >= 0.0, "kn", i, j, p.kn, "a stiffness must be >= 0");
+        check(p.kt >= 0.0, "kt", i, j, p.kt, "a stiffness must be >= 0");
+        check(p.e > 0.0 && p.e <= 1.0, "coefficientRestitution", i, j, p.e, "it must lie in (0, 1]");
+        check(p.mu >= 0.0, "coefficientFriction", i, j, p.mu, "it must be >= 0");
+      }
+
+    fix_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
+    if (!fix_ && scaling_ != mcg::Scaling::Off) {
+      char msg[300];
+      snprintf(msg, sizeof msg,
+               "%s: 'scaling %s' needs the per-entity CG factor: define 'fix ID all mcg/factor dp ...' "
+               "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
+      error->all(FLERR, msg);
+    }
+    version_ = -1;  // rebuild (and check the time step) at the first contact of each run
+    if (!fix_) build();
+  }
+
+  /* coefficients of a particle-particle contact */
+  inline const mcg::ContactCoeffs &pair(int itype, int jtype, int i, int j)
+  {
+    if (!fix_) return tab_[itype * nt1_ + jtype];
+    if (version_ != fix_->levels_version()) build();
+    const int *const lev = fix_->level();
+    return tab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
+  }
+
+  /* coefficients of a contact of particle i with a wall of type wtype: own factor */
+  inline const mcg::ContactCoeffs &wall(int itype, int wtype, int i)
+  {
+    if (!fix_) return tab_[itype * nt1_ + wtype];
+    if (version_ != fix_->levels_version()) build();
+    const int a = fix_->level()[i];
+    return tab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
+  }
+
+  mcg::Scaling scaling() const { return scaling_; }
+
+ private:
+  FixPropertyGlobal *property(PropertyRegistry &registry, const char *name, int nt)
+  {
+    return registry.getGlobalProperty(name, "property/global", "peratomtypepair", nt, nt, caller_);
+  }
+
+  void check(bool ok, const char *name, int i, int j, double v, const char *why)
+  {
+    if (ok) return;
+    char msg[300];
+    snprintf(msg, sizeof msg, "%s: property '%s' for types %d-%d is %g: %s", caller_, name, i, j, v, why);
+    error->all(FLERR, msg);
+  }
+
+  void build()
+  {
+    std::vector<double> f(1, 1.0);
+    if (fix_) {
+      f = fix_->levels().factors();
+      version_ = fix_->levels_version();
+      if (f.empty()) f.push_back(1.0);  // no atoms yet
+    }
+    nlev_ = (int)f.size();
+    if (scaling_ == mcg::Scaling::Off)
+      for (int a = 0; a < nlev_; ++a)
+        if (std::fabs(f[a] - 1.0) > 1e-6) {
+          char msg[300];
+          snprintf(msg, sizeof msg,
+                   "%s: 'scaling off' but entities with CG factor %g are present: choose scaling l2, l3, "
+                   "sds or sds-fric", caller_, f[a]);
+          error->one(FLERR, msg);  // built lazily, inside the force loop of this rank
+        }
+    tab_.resize((size_t)nlev_ * nlev_ * nt1_ * nt1_);
+    for (int a = 0; a < nlev_; ++a)
+      for (int b = 0; b < nlev_; ++b)
+        for (int i = 1; i < nt1_; ++i)
+          for (int j = 1; j < nt1_; ++j)
+            tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j] =
+                mcg::coeffs(mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_));
+    if (fix_) check_timestep(f);
+  }
+
+  /* shortest same-factor collision time over the levels and type pairs present */
+  void check_timestep(const std::vector<double> &f)
+  {
+    double tmin = 0.0;
+    int amin = -1, imin = 0, jmin = 0;
+    for (int a = 0; a < nlev_; ++a)
+      for (int i = 1; i < nt1_; ++i)
+        for (int j = i; j < nt1_; ++j) {
+          const double mi = fix_->min_mass(i, a);
+          const double mj = is_wall_ ? mi : fix_->min_mass(j, a);
+          if (mi <= 0.0 || mj <= 0.0) continue;
+          const double meff = is_wall_ ? mi : mi * mj / (mi + mj);
+          const mcg::ContactParams p = mcg::same_factor(primary_[i * nt1_ + j], f[a], scaling_);
+          if (p.kn <= 0.0) continue;
+          const double tc = mcg::collision_time(p.kn, meff, p.e);
+          if (amin < 0 || tc < tmin) { tmin = tc; amin = a; imin = i; jmin = j; }
+        }
+    if (amin < 0 || comm->me != 0) return;
+    const double dt = update->dt;
+    char msg[400];
+    snprintf(msg, sizeof msg,
+             "%s: scaling %s, shortest collision time %.4g s (factor %.4g, types %d-%d%s), dt/t_c = %.3g",
+             caller_, mcg::scaling_name(scaling_), tmin, f[amin], imin, jmin, is_wall_ ? ", wall" : "",
+             dt / tmin);
+    if (!is_wall_) {
+      if (screen) fprintf(screen, "%s\n", msg);
+      if (logfile) fprintf(logfile, "%s\n", msg);
+    }
+    if (dt > dt_fraction_ * tmin) {
+      char w[500];
+      snprintf(w, sizeof w, "%s: time step %g exceeds %g of the shortest collision time %g (factor %g): "
+               "the collision is resolved by fewer than %.0f steps", caller_, dt, dt_fraction_, tmin,
+               f[amin], 1.0 / dt_fraction_);
+      error->warning(FLERR, w);
+    }
+  }
+
+  bool is_wall_;
+  FixMcgFactor *fix_;
+  int nt1_, nlev_, version_;
+  mcg::Scaling scaling_;
+  double dt_fraction_;
+  const char *caller_;
+  std::vector<mcg::ContactParams> primary_;
+  std::vector<mcg::ContactCoeffs> tab_;
+};
+
+}  // namespace LIGGGHTS_MCG
+
+#endif

@@ -1,0 +1,41 @@
+/* liggghts-mcg: keyword-valued contact-model settings.  GPL-2.0-or-later, as LIGGGHTS.
+
+   LIGGGHTS 3.8's Settings parses keyword/value options of contact models and has an
+   EnumSetting class, but registers only on/off, yes/no and double settings. This adds
+   enumerated ones ("scaling l2|l3|sds|sds-fric|off") without patching the core. */
+#ifndef MCG_SETTINGS_H
+#define MCG_SETTINGS_H
+
+#include "settings.h"
+#include "cg_scaling.h"
+#include <map>
+#include <string>
+
+namespace LIGGGHTS_MCG {
+
+// the keyword -> setting map of a Settings object (mcg_settings.cpp)
+std::map<std::string, Setting *> &settings_map(Settings &s);
+
+/* 'scaling' keyword shared by the CG-aware normal and tangential models: both register the
+   same setting, so they always agree on the law */
+inline void register_scaling(Settings &s, mcg::Scaling &target)
+{
+  std::map<std::string, Setting *> &m = settings_map(s);
+  const std::string name("scaling");
+  if (m.find(name) == m.end()) {
+    EnumSetting<mcg::Scaling> *e = new EnumSetting<mcg::Scaling>(name);
+    e->addOption("off", mcg::Scaling::Off);
+    e->addOption("l2", mcg::Scaling::L2);
+    e->addOption("l3", mcg::Scaling::L3);
+    e->addOption("sds", mcg::Scaling::SDS);
+    e->addOption("sds-fric", mcg::Scaling::SDSFric);
+    e->setDefault("off");
+    m[name] = e;
+  }
+  EnumSetting<mcg::Scaling> *e = dynamic_cast<EnumSetting<mcg::Scaling> *>(m[name]);
+  if (e) e->registerTarget(target);
+}
+
+}  // namespace LIGGGHTS_MCG
+
+#endif

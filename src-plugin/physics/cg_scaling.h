@@ -1,0 +1,152 @@
+/* liggghts-mcg: coarse-graining contact scaling laws (Brandt et al. 2024, section 3.1).
+ *
+ * Pure C++ (no LIGGGHTS includes): parameter sets of the linear spring-dashpot model for a
+ * contact of two entities with CG factors la and lb, built from the primary-particle set.
+ *
+ *   law       kn, kt      restitution e          friction mu
+ *   off       kn_p        e_p                    mu_p          (factors other than 1 refused)
+ *   l3        l^3 kn_p    e_p                    mu_p          (constant absolute overlap)
+ *   l2        l   kn_p    e_p                    mu_p          (constant relative overlap)
+ *   sds       l^3 kn_p    e_p^sqrt(l^3)          mu_p          (simplified dissipation scaling)
+ *   sds-fric  l^3 kn_p    e_p^sqrt(l^3)          mu_p/sqrt(l)  (SDS + Cai-Zhao friction)
+ *
+ * Damping follows from the restitution coefficient and the effective mass of the actual pair:
+ *   gamma_n = 2 zeta(e) sqrt(m_eff kn),  gamma_t = 2 zeta(e) sqrt(m_eff kt),
+ *   zeta(e) = |ln e| / sqrt(pi^2 + ln^2 e).
+ * For same-factor grains of regular mass this reproduces the paper's gamma scalings
+ * (l^3 gamma_p for l3, l^2 gamma_p for l2; for SDS the ratio gamma_t/gamma_n is kept).
+ * A contact of different factors uses the arithmetic mean of the two same-factor sets
+ * (kn, kt, e, mu); its damping then follows from the mean e and the actual m_eff.
+ * A wall contact uses the entity's own same-factor set.
+ */
+#ifndef MCG_CG_SCALING_H
+#define MCG_CG_SCALING_H
+
+#include <cmath>
+#include <cstring>
+
+namespace mcg {
+
+enum class Scaling { Off = 0, L2, L3, SDS, SDSFric };
+
+inline bool parse_scaling(const char *name, Scaling &s)
+{
+  if (!name) return false;
+  if (!std::strcmp(name, "off")) { s = Scaling::Off; return true; }
+  if (!std::strcmp(name, "l2")) { s = Scaling::L2; return true; }
+  if (!std::strcmp(name, "l3")) { s = Scaling::L3; return true; }
+  if (!std::strcmp(name, "sds")) { s = Scaling::SDS; return true; }
+  if (!std::strcmp(name, "sds-fric")) { s = Scaling::SDSFric; return true; }
+  return false;
+}
+
+inline const char *scaling_name(Scaling s)
+{
+  switch (s) {
+    case Scaling::Off: return "off";
+    case Scaling::L2: return "l2";
+    case Scaling::L3: return "l3";
+    case Scaling::SDS: return "sds";
+    case Scaling::SDSFric: return "sds-fric";
+  }
+  return "?";
+}
+
+/* the parameter set of one contact (per type pair, per factor pair) */
+struct ContactParams {
+  double kn = 0.0;  // normal stiffness [N/m]
+  double kt = 0.0;  // tangential stiffness [N/m]
+  double e = 1.0;   // restitution coefficient, in (0, 1]
+  double mu = 0.0;  // Coulomb friction coefficient
+};
+
+/* zeta(e) = |ln e| / sqrt(pi^2 + ln^2 e): damping ratio of a linear spring-dashpot with
+   restitution e (e = exp(-pi zeta / sqrt(1 - zeta^2))) */
+inline double damping_ratio(double e)
+{
+  if (e >= 1.0) return 0.0;
+  const double le = std::log(e);
+  return -le / std::sqrt(M_PI * M_PI + le * le);
+}
+
+/* restitution of a linear spring-dashpot with damping ratio zeta < 1 */
+inline double restitution_from_ratio(double zeta)
+{
+  return std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta));
+}
+
+inline double gamma_from_restitution(double k, double meff, double e)
+{
+  return 2.0 * damping_ratio(e) * std::sqrt(meff * k);
+}
+
+/* duration of a linear spring-dashpot contact (no force limit) */
+inline double collision_time(double kn, double meff, double e)
+{
+  const double z = damping_ratio(e);
+  return M_PI / (std::sqrt(kn / meff) * std::sqrt(1.0 - z * z));
+}
+
+/* peak overlap of a head-on linear spring-dashpot impact at approach speed v */
+inline double max_overlap(double kn, double meff, double e, double v)
+{
+  const double w0 = std::sqrt(kn / meff);
+  const double z = damping_ratio(e);
+  if (z <= 0.0) return v / w0;
+  const double wd = w0 * std::sqrt(1.0 - z * z);
+  const double tpk = std::atan2(std::sqrt(1.0 - z * z), z) / wd;  // zero of the overlap rate
+  return v / wd * std::exp(-z * w0 * tpk) * std::sin(wd * tpk);
+}
+
+/* the same-factor parameter set of two entities with factor l (l >= 1) */
+inline ContactParams same_factor(const ContactParams &p, double l, Scaling s)
+{
+  ContactParams g = p;
+  const double l3 = l * l * l;
+  switch (s) {
+    case Scaling::Off:
+      break;
+    case Scaling::L2:
+      g.kn = l * p.kn; g.kt = l * p.kt;
+      break;
+    case Scaling::L3:
+      g.kn = l3 * p.kn; g.kt = l3 * p.kt;
+      break;
+    case Scaling::SDS:
+    case Scaling::SDSFric:
+      g.kn = l3 * p.kn; g.kt = l3 * p.kt;
+      g.e = std::pow(p.e, std::sqrt(l3));
+      if (s == Scaling::SDSFric) g.mu = p.mu / std::sqrt(l);
+      break;
+  }
+  return g;
+}
+
+/* parameters of a contact between factors la and lb: mean of the two same-factor sets */
+inline ContactParams mixed_factor(const ContactParams &p, double la, double lb, Scaling s)
+{
+  if (la == lb) return same_factor(p, la, s);
+  const ContactParams a = same_factor(p, la, s), b = same_factor(p, lb, s);
+  ContactParams m;
+  m.kn = 0.5 * (a.kn + b.kn);
+  m.kt = 0.5 * (a.kt + b.kt);
+  m.e = 0.5 * (a.e + b.e);
+  m.mu = 0.5 * (a.mu + b.mu);
+  return m;
+}
+
+/* What a contact evaluates per step, precomputed per (type pair, factor pair):
+   gamma_n = cn * sqrt(m_eff), gamma_t = ct * sqrt(m_eff). */
+struct ContactCoeffs {
+  double kn, kt, mu, cn, ct;
+};
+
+inline ContactCoeffs coeffs(const ContactParams &c)
+{
+  const double z2 = 2.0 * damping_ratio(c.e);
+  return ContactCoeffs{c.kn, c.kt, c.mu, z2 * std::sqrt(c.kn), z2 * std::sqrt(c.kt)};
+}
+
+}  // namespace mcg
+
+#endif
