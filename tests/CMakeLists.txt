@@ -1,1 +1,37 @@
-# tests added below
+# Unit tests (GoogleTest, pure physics headers) and integration tests (the built liggghts).
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(mcg_unit_tests ${UNIT_SOURCES})
+target_include_directories(mcg_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src-plugin/physics)
+target_compile_options(mcg_unit_tests PRIVATE -Wall -Wextra)
+set_target_properties(mcg_unit_tests PROPERTIES CXX_STANDARD 14)
+target_link_libraries(mcg_unit_tests PRIVATE GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(mcg_unit_tests PROPERTIES LABELS unit)
+
+# integration tests: one CTest test per unittest class, run against the built binary
+function(mcg_integration_test name module cls)
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}.${cls}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/integration)
+  set_tests_properties(${name} PROPERTIES
+                       ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>;PYTHONDONTWRITEBYTECODE=1"
+                       LABELS integration TIMEOUT 1200)
+endfunction()
+
+mcg_integration_test(contact.head_on test_contact HeadOn)
+mcg_integration_test(contact.wall test_contact Wall)
+mcg_integration_test(contact.rolling test_contact Rolling)
+mcg_integration_test(factor.insertion test_factor Factor)
+mcg_integration_test(factor.bad_input test_factor BadInput)
+mcg_integration_test(contact.pile_at_rest test_factor Pile)
+
+# the README's example, as a smoke test (short settling time)
+add_test(NAME example.mixed_bed
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/run-example mixed_bed ctest -- -var tsettle 0.03 -var trest 0.01 -echo none
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(example.mixed_bed PROPERTIES ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>"
+                     LABELS example TIMEOUT 900 PASS_REGULAR_EXPRESSION "MCG entities [0-9]+ represented [0-9]+"
+                     FAIL_REGULAR_EXPRESSION "ERROR")

@@ -36,6 +36,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   levels_(FACTOR_TOL),
   version_(0),
   max_levels_(16),
+  unit_only_caller_(NULL),
   level_(NULL),
   nmax_level_(0),
   tally_step_(-1),
@@ -157,17 +158,20 @@ void FixMcgFactor::refresh(bool setup)
   const int nlocal = atom->nlocal;
 
   int nassigned = 0;
+  bool bad = false;
+  char msg[400] = "";
   std::vector<double> unknown;
   for (int i = 0; i < nlocal; ++i) {
     if (l[i] <= 0.0) {
       double f = 2.0 * radius[i] / dp_[type[i]];
       if (f < 1.0 - FACTOR_TOL) {
-        char msg[300];
-        snprintf(msg, sizeof msg,
-                 "Fix mcg/factor: atom %d of type %d has diameter %g, below the primary diameter dp = %g of its "
-                 "type (factor %g < 1). Check 'dp' or the insertion's size distribution.",
-                 (int)atom->tag[i], type[i], 2.0 * radius[i], dp_[type[i]], f);
-        error->one(FLERR, msg);
+        if (!bad)
+          snprintf(msg, sizeof msg,
+                   "Fix mcg/factor: atom %d of type %d has diameter %g, below the primary diameter dp = %g of its "
+                   "type (factor %g < 1). Check 'dp' or the insertion's size distribution.",
+                   (int)atom->tag[i], type[i], 2.0 * radius[i], dp_[type[i]], f);
+        bad = true;
+        continue;
       }
       if (f < 1.0) f = 1.0;
       const int k = levels_.find(f);
@@ -178,25 +182,27 @@ void FixMcgFactor::refresh(bool setup)
         std::find(unknown.begin(), unknown.end(), l[i]) == unknown.end())
       unknown.push_back(l[i]);
   }
+  error_all_from_any(bad, msg);
 
   int flags[2] = {nassigned, (int)unknown.size()}, all[2];
   MPI_Allreduce(flags, all, 2, MPI_INT, MPI_SUM, world);
   if (all[1] > 0) add_levels(unknown);
   if (all[0] > 0 || all[1] > 0) {
-    // snap local atoms to the level values, then send them again: ghosts were packed
-    // in borders() before the factor was known
+    // snap local atoms to the level values
     for (int i = 0; i < nlocal; ++i) l[i] = levels_.factor(levels_.find(l[i]));
-    fix_factor_->do_forward_comm();
     refresh_min_mass();
   } else if (setup) {
     refresh_min_mass();
   }
+  // ghosts are new after every re-neighbouring: give them the owners' factors (the factor of
+  // an atom never changes, so once per re-neighbouring is enough)
+  fix_factor_->do_forward_comm();
 
   const int nall = nlocal + atom->nghost;
   if (atom->nmax > nmax_level_) grow_level(atom->nmax);
   for (int i = 0; i < nall; ++i) {
     const int k = levels_.find(l[i]);
-    if (k < 0) error->one(FLERR, "Fix mcg/factor: internal error: ghost atom with an unknown factor level");
+    if (k < 0) error->one(FLERR, "Fix mcg/factor: internal error: atom with an unknown factor level");
     level_[i] = k;
   }
 }
@@ -226,6 +232,15 @@ void FixMcgFactor::add_levels(const std::vector<double> &local_new)
              levels_.size(), max_levels_);
     error->all(FLERR, msg);
   }
+  if (unit_only_caller_)
+    for (int k = 0; k < levels_.size(); ++k)
+      if (std::fabs(levels_.factor(k) - 1.0) > FACTOR_TOL) {
+        char msg[300];
+        snprintf(msg, sizeof msg,
+                 "%s: 'scaling off' but entities with CG factor %g are present: choose scaling l2, l3, sds or "
+                 "sds-fric", unit_only_caller_, levels_.factor(k));
+        error->all(FLERR, msg);
+      }
   ++version_;
   if (comm->me == 0) {
     char line[512];
@@ -235,6 +250,23 @@ void FixMcgFactor::add_levels(const std::vector<double> &local_new)
     if (screen) fprintf(screen, "%s\n", line);
     if (logfile) fprintf(logfile, "%s\n", line);
   }
+}
+
+/* ----------------------------------------------------------------------
+   an error found on any rank, reported through error->all (which flushes and exits
+   cleanly; error->one aborts and loses unflushed output)
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::error_all_from_any(bool mine, const char *msg)
+{
+  int who = mine ? comm->me : comm->nprocs, first;
+  MPI_Allreduce(&who, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == comm->nprocs) return;
+  char buf[400];
+  strncpy(buf, msg, sizeof buf);
+  buf[sizeof buf - 1] = '\0';
+  MPI_Bcast(buf, sizeof buf, MPI_CHAR, first, world);
+  error->all(FLERR, buf);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -47,6 +47,9 @@ class FixMcgFactor : public Fix {
   double *factor() const;  // the per-atom factor (the property's storage)
   class FixPropertyAtom *property() const { return fix_factor_; }
 
+  // a contact model with 'scaling off' accepts factor 1 only: checked whenever levels appear
+  void require_unit_factor(const char *caller) { unit_only_caller_ = caller; }
+
   // called by MCG fixes that create entities with known factors (pre_exchange); the
   // levels are made known on all ranks (collective)
   void add_levels(const std::vector<double> &local_new);
@@ -56,12 +59,14 @@ class FixMcgFactor : public Fix {
   void grow_level(int n);
   void refresh_min_mass();
   void tally();
+  void error_all_from_any(bool mine, const char *msg);
 
   class FixPropertyAtom *fix_factor_;
   std::vector<double> dp_;  // per type, index 1..ntypes
   mcg::LevelSet levels_;
   int version_;
   int max_levels_;
+  const char *unit_only_caller_;
   int *level_;
   int nmax_level_;
   std::vector<double> min_mass_;  // [type * max_levels + level]

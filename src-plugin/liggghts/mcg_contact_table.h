@@ -33,13 +33,15 @@ using namespace LAMMPS_NS;
 class ContactTable : protected Pointers {
  public:
   ContactTable(LAMMPS *lmp, bool is_wall) :
-    Pointers(lmp), is_wall_(is_wall), fix_(NULL), nt1_(0), nlev_(0), version_(-1),
+    Pointers(lmp), is_wall_(is_wall), report_(true), fix_(NULL), nt1_(0), nlev_(0), version_(-1),
     scaling_(mcg::Scaling::Off), dt_fraction_(0.1)
   {}
 
   /* at init: read and check the primary properties; find the factor fix */
-  void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller)
+  void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller,
+               bool report = true)
   {
+    report_ = report;
     scaling_ = s;
     dt_fraction_ = dt_fraction;
     caller_ = caller;
@@ -70,6 +72,16 @@ class ContactTable : protected Pointers {
                "%s: 'scaling %s' needs the per-entity CG factor: define 'fix ID all mcg/factor dp ...' "
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
+    }
+    if (fix_ && scaling_ == mcg::Scaling::Off) {
+      fix_->require_unit_factor(caller_);  // checked again whenever a level appears
+      for (int a = 0; a < fix_->levels().size(); ++a)
+        if (std::fabs(fix_->levels().factor(a) - 1.0) > 1e-6) {
+          char msg[300];
+          snprintf(msg, sizeof msg, "%s: 'scaling off' but entities with CG factor %g are present: choose "
+                   "scaling l2, l3, sds or sds-fric", caller_, fix_->levels().factor(a));
+          error->all(FLERR, msg);
+        }
     }
     version_ = -1;  // rebuild (and check the time step) at the first contact of each run
     if (!fix_) build();
@@ -118,15 +130,6 @@ class ContactTable : protected Pointers {
       if (f.empty()) f.push_back(1.0);  // no atoms yet
     }
     nlev_ = (int)f.size();
-    if (scaling_ == mcg::Scaling::Off)
-      for (int a = 0; a < nlev_; ++a)
-        if (std::fabs(f[a] - 1.0) > 1e-6) {
-          char msg[300];
-          snprintf(msg, sizeof msg,
-                   "%s: 'scaling off' but entities with CG factor %g are present: choose scaling l2, l3, "
-                   "sds or sds-fric", caller_, f[a]);
-          error->one(FLERR, msg);  // built lazily, inside the force loop of this rank
-        }
     tab_.resize((size_t)nlev_ * nlev_ * nt1_ * nt1_);
     for (int a = 0; a < nlev_; ++a)
       for (int b = 0; b < nlev_; ++b)
@@ -134,7 +137,7 @@ class ContactTable : protected Pointers {
           for (int j = 1; j < nt1_; ++j)
             tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j] =
                 mcg::coeffs(mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_));
-    if (fix_) check_timestep(f);
+    if (fix_ && report_) check_timestep(f);
   }
 
   /* shortest same-factor collision time over the levels and type pairs present */
@@ -174,7 +177,7 @@ class ContactTable : protected Pointers {
     }
   }
 
-  bool is_wall_;
+  bool is_wall_, report_;
   FixMcgFactor *fix_;
   int nt1_, nlev_, version_;
   mcg::Scaling scaling_;

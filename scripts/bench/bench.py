@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Speed ratios measured in one invocation, same machine, same input.
+
+  scripts/bench/bench.py build   Debian's /usr/bin/liggghts vs the project's build (stock input)
+  scripts/bench/bench.py model   stock hooke/stiffness+history+cdt vs hooke/cg (l = 1), project build
+  options: --reps N (default 3, interleaved), --nsteps N, --lx L, --np N
+
+Prints the 'Loop time' of the timed run of every repetition, the medians and their ratio.
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def loop_time(binary, model, args):
+    wd = tempfile.mkdtemp(prefix="mcgbench-")
+    for f in ("in.bench", "in.model.stock", "in.model.cg"):
+        os.symlink(os.path.join(HERE, f), os.path.join(wd, f))
+    cmd = [binary, "-in", "in.bench", "-echo", "none", "-var", "model", model,
+           "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)]
+    if args.np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
+    out = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout.decode()
+    times = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
+    if len(times) < 2:
+        sys.exit("benchmark run failed (%s %s):\n%s" % (binary, model, out[-3000:]))
+    t, steps, atoms = times[-1]
+    if "unoptimized" in out.lower():
+        print("  WARNING: %s reports an unoptimized contact-model path" % binary)
+    return float(t), int(steps), int(atoms)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("what", choices=["build", "model"])
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--nsteps", type=int, default=4000)
+    ap.add_argument("--lx", type=float, default=0.03)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts")))
+    args = ap.parse_args()
+    if args.what == "build":
+        cases = [("debian /usr/bin/liggghts", "/usr/bin/liggghts", "stock"), ("project build", args.bin, "stock")]
+    else:
+        cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg l=1", args.bin, "cg")]
+    res = {c[0]: [] for c in cases}
+    for r in range(args.reps):
+        for label, binary, model in cases:
+            t, steps, atoms = loop_time(binary, model, args)
+            res[label].append(t)
+            print("rep %d  %-26s %8.3f s  (%d steps, %d atoms, %.3g particle-steps/s)"
+                  % (r + 1, label, t, steps, atoms, steps * atoms / t), flush=True)
+    base, new = (statistics.median(res[c[0]]) for c in cases)
+    print("median %-26s %8.3f s" % (cases[0][0], base))
+    print("median %-26s %8.3f s" % (cases[1][0], new))
+    print("RATIO %s / %s = %.3f" % (cases[1][0], cases[0][0], new / base))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,113 @@
+// Unit tests of physics/cg_scaling.h: the scaling laws of Brandt et al. (2024), section 3.1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cg_scaling.h"
+
+using namespace mcg;
+
+namespace {
+const ContactParams P{1000.0, 800.0, 0.9, 0.5};
+const double L[] = {1.0, std::cbrt(2.0), 2.0, std::cbrt(4.0) * 2.0, 4.0, 6.0};
+double meff_of(double l) { return 0.5 * 1.3e-6 * l * l * l; }  // two equal grains
+}  // namespace
+
+TEST(Scaling, ParseAndName)
+{
+  Scaling s;
+  for (const char *n : {"off", "l2", "l3", "sds", "sds-fric"}) {
+    ASSERT_TRUE(parse_scaling(n, s)) << n;
+    EXPECT_STREQ(scaling_name(s), n);
+  }
+  EXPECT_FALSE(parse_scaling("l4", s));
+  EXPECT_FALSE(parse_scaling("", s));
+  EXPECT_FALSE(parse_scaling(nullptr, s));
+}
+
+TEST(Scaling, DampingRatioInvertsRestitution)
+{
+  for (double e : {0.05, 0.3, 0.5, 0.8, 0.9, 0.99}) EXPECT_NEAR(restitution_from_ratio(damping_ratio(e)), e, 1e-12);
+  EXPECT_EQ(damping_ratio(1.0), 0.0);
+}
+
+TEST(Scaling, L3KeepsCollisionTimeRestitutionAndAbsoluteOverlap)
+{
+  const double t1 = collision_time(P.kn, meff_of(1), P.e);
+  const double d1 = max_overlap(P.kn, meff_of(1), P.e, 1.0);
+  for (double l : L) {
+    const ContactParams g = same_factor(P, l, Scaling::L3);
+    EXPECT_NEAR(g.kn, l * l * l * P.kn, 1e-9 * g.kn);
+    EXPECT_NEAR(g.kt, l * l * l * P.kt, 1e-9 * g.kt);
+    EXPECT_EQ(g.e, P.e);
+    EXPECT_EQ(g.mu, P.mu);
+    EXPECT_NEAR(collision_time(g.kn, meff_of(l), g.e), t1, 1e-12 * t1);
+    EXPECT_NEAR(max_overlap(g.kn, meff_of(l), g.e, 1.0), d1, 1e-12 * d1);
+    // gamma_n = l^3 gamma_n,p (paper after eq. 13)
+    EXPECT_NEAR(gamma_from_restitution(g.kn, meff_of(l), g.e),
+                l * l * l * gamma_from_restitution(P.kn, meff_of(1), P.e), 1e-9);
+  }
+}
+
+TEST(Scaling, L2ScalesCollisionTimeAndKeepsRelativeOverlap)
+{
+  const double t1 = collision_time(P.kn, meff_of(1), P.e);
+  const double d1 = max_overlap(P.kn, meff_of(1), P.e, 1.0);
+  for (double l : L) {
+    const ContactParams g = same_factor(P, l, Scaling::L2);
+    EXPECT_NEAR(g.kn, l * P.kn, 1e-9 * g.kn);
+    EXPECT_NEAR(collision_time(g.kn, meff_of(l), g.e), l * t1, 1e-12 * l * t1);
+    EXPECT_NEAR(max_overlap(g.kn, meff_of(l), g.e, 1.0) / l, d1, 1e-12 * d1);
+    // gamma_n = l^2 gamma_n,p
+    EXPECT_NEAR(gamma_from_restitution(g.kn, meff_of(l), g.e),
+                l * l * gamma_from_restitution(P.kn, meff_of(1), P.e), 1e-9);
+  }
+}
+
+TEST(Scaling, SdsRestitutionAndFriction)
+{
+  for (double l : L) {
+    const double n = l * l * l;
+    const ContactParams s = same_factor(P, l, Scaling::SDS);
+    const ContactParams f = same_factor(P, l, Scaling::SDSFric);
+    EXPECT_NEAR(s.e, std::pow(P.e, std::sqrt(n)), 1e-12);
+    EXPECT_NEAR(s.kn, n * P.kn, 1e-9 * s.kn);
+    EXPECT_EQ(s.mu, P.mu);
+    EXPECT_NEAR(f.mu, P.mu / std::sqrt(l), 1e-12);
+    EXPECT_EQ(f.e, s.e);
+    // the tangential/normal damping ratio of the particles is kept
+    const ContactCoeffs c = coeffs(s), c1 = coeffs(P);
+    EXPECT_NEAR(c.ct / c.cn, c1.ct / c1.cn, 1e-12);
+  }
+}
+
+TEST(Scaling, OffIsIdentity)
+{
+  const ContactParams g = same_factor(P, 4.0, Scaling::Off);
+  EXPECT_EQ(g.kn, P.kn);
+  EXPECT_EQ(g.e, P.e);
+}
+
+TEST(Scaling, MixedIsArithmeticMeanOfSameFactorSets)
+{
+  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric}) {
+    const ContactParams a = same_factor(P, 1.0, s), b = same_factor(P, 4.0, s);
+    const ContactParams m = mixed_factor(P, 1.0, 4.0, s), m2 = mixed_factor(P, 4.0, 1.0, s);
+    EXPECT_DOUBLE_EQ(m.kn, 0.5 * (a.kn + b.kn));
+    EXPECT_DOUBLE_EQ(m.kt, 0.5 * (a.kt + b.kt));
+    EXPECT_DOUBLE_EQ(m.e, 0.5 * (a.e + b.e));
+    EXPECT_DOUBLE_EQ(m.mu, 0.5 * (a.mu + b.mu));
+    EXPECT_DOUBLE_EQ(m.kn, m2.kn);  // symmetric
+    const ContactParams same = mixed_factor(P, 2.0, 2.0, s), direct = same_factor(P, 2.0, s);
+    EXPECT_DOUBLE_EQ(same.kn, direct.kn);
+  }
+}
+
+TEST(Scaling, CoeffsGiveDampingOfActualPair)
+{
+  const ContactCoeffs c = coeffs(P);
+  for (double m : {1e-7, 1e-6, 3e-5}) {
+    EXPECT_NEAR(c.cn * std::sqrt(m), gamma_from_restitution(P.kn, m, P.e), 1e-12);
+    EXPECT_NEAR(c.ct * std::sqrt(m), gamma_from_restitution(P.kt, m, P.e), 1e-12);
+  }
+}
