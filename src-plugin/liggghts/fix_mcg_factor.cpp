@@ -15,6 +15,16 @@
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
+#include "neighbor.h"
+#include "neigh_list.h"
+#include "pair.h"
+#include "fix_wall_gran.h"
+#include "fix_mesh_surface.h"
+#include "fix_neighlist_mesh.h"
+#include "primitive_wall.h"
+#include "tri_mesh.h"
+
+#include "growth.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -40,8 +50,19 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   level_(NULL),
   nmax_level_(0),
   tally_step_(-1),
+  growth_(0.0),
+  growth_steps_(1),
+  lost_error_(false),
+  ngrow_global_(0),
+  walls_dirty_(true),
+  max_overlap_ratio_(0.0),
+  n_cg_models_(0),
+  nrefine_(0),
+  ncoarsen_(0),
   n_entities_(0.0),
-  n_represented_(0.0)
+  n_represented_(0.0),
+  n_shrunk_(0.0),
+  overlap_ratio_all_(0.0)
 {
   if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
@@ -73,6 +94,29 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       }
       have_dp = true;
       iarg += 1 + n;
+    } else if (strcmp(arg[iarg], "growth") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth' needs an overlap threshold");
+      growth_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (!(growth_ > 0.0 && growth_ < 0.5)) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'growth' threshold is a fraction of the diameter in (0, 0.5), got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_steps") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_steps' needs a number of steps");
+      growth_steps_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (growth_steps_ < 1) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'growth_steps' must be >= 1, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "lost") == 0) {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "warn") && strcmp(arg[iarg + 1], "error")))
+        error->fix_error(FLERR, this, "keyword 'lost' expects 'warn' or 'error'");
+      lost_error_ = strcmp(arg[iarg + 1], "error") == 0;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "max_levels") == 0) {
       if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'max_levels' needs a value");
       max_levels_ = force->inumeric(FLERR, arg[iarg + 1]);
@@ -84,7 +128,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, max_levels)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_steps, lost, max_levels)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
@@ -94,13 +138,18 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   count_.assign(max_levels_, 0.0);
   represented_.assign(max_levels_, 0.0);
 
-  // thermo: f_ID[1..5]; f_ID[level][1..3]
+  // radius changes during the run: LIGGGHTS then communicates radius and mass every step and
+  // re-neighbours when displacement plus growth exceed half the skin
+  if (growth_ > 0.0) rad_mass_vary_flag = 1;
+
+  // thermo: f_ID[1..9]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 9;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;
   global_freq = 1;
+  restart_global = 1;  // the operation counters continue after read_restart
   extvector = 0;
   extarray = 0;
 }
@@ -133,16 +182,160 @@ double *FixMcgFactor::factor() const { return fix_factor_->vector_atom; }
 
 int FixMcgFactor::setmask()
 {
-  return PRE_NEIGHBOR;
+  int mask = PRE_NEIGHBOR;
+  if (growth_ > 0.0) mask |= PRE_FORCE | END_OF_STEP;
+  return mask;
 }
 
 void FixMcgFactor::init()
 {
   fix_factor_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
+  if (growth_ > 0.0) {
+    if (!force->pair || !force->pair_match("gran", 0))
+      error->fix_error(FLERR, this, "'growth' needs pair_style gran");
+    primitive_walls_.clear();
+    for (int k = 0; k < modify->nfix; ++k)
+      if (strncmp(modify->fix[k]->style, "wall/gran", 9) == 0) {
+        FixWallGran *w = static_cast<FixWallGran *>(modify->fix[k]);
+        if (!w->is_mesh_wall() && w->primitiveWall()) primitive_walls_.push_back(w->primitiveWall());
+      }
+    if (neighbor->delay > 0 || neighbor->every > 1 || !neighbor->dist_check)
+      error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
+                            "lets shrunk entities grow without delay");
+  }
+}
+
+double FixMcgFactor::regular_radius(int i) const
+{
+  return 0.5 * fix_factor_->vector_atom[i] * dp_[atom->type[i]];
+}
+
+double FixMcgFactor::snap(double l) const
+{
+  const int k = levels_.find(l);
+  return k >= 0 ? levels_.factor(k) : l;
+}
+
+void FixMcgFactor::count_operations(const char *what, bigint n)
+{
+  if (what[0] == 'r') nrefine_ += n;
+  else ncoarsen_ += n;
+}
+
+/* ----------------------------------------------------------------------
+   growth: after each neighbour build, the local shrunk entities and their neighbours
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::setup_pre_force(int) { collect_growers(); }
+
+void FixMcgFactor::pre_force(int)
+{
+  if (neighbor->ago == 0) collect_growers();
+}
+
+void FixMcgFactor::collect_growers()
+{
+  const int nlocal = atom->nlocal;
+  const double *const radius = atom->radius;
+  grow_.clear();
+  for (int i = 0; i < nlocal; ++i)
+    if (radius[i] < regular_radius(i) * (1.0 - 1e-12)) grow_.push_back(i);
+  bigint mine = grow_.size();
+  MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  grow_nb_.assign(grow_.size(), std::vector<int>());
+  grow_tri_.assign(grow_.size(), std::vector<TriRef>());
+  grow_hold_.resize(4 * grow_.size());
+  walls_dirty_ = true;
+  max_overlap_ratio_ = 0.0;
+  if (grow_.empty()) return;
+
+  std::vector<int> slot(nlocal, -1);
+  for (size_t k = 0; k < grow_.size(); ++k) {
+    slot[grow_[k]] = (int)k;
+    for (int d = 0; d < 3; ++d) grow_hold_[4 * k + d] = atom->x[grow_[k]][d];
+    grow_hold_[4 * k + 3] = radius[grow_[k]];
+  }
+  // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks
+  NeighList *list = force->pair->list;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *const jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (slot[i] >= 0) grow_nb_[slot[i]].push_back(j);
+      if (j < nlocal && slot[j] >= 0) grow_nb_[slot[j]].push_back(i);
+    }
+  }
+}
+
+/* mesh triangles near each grower, from the walls' own neighbour lists (built in pre_force) */
+void FixMcgFactor::collect_wall_neighbours()
+{
+  walls_dirty_ = false;
+  const int nlocal = atom->nlocal;
+  std::vector<int> slot(nlocal, -1);
+  for (size_t k = 0; k < grow_.size(); ++k) slot[grow_[k]] = (int)k;
+  for (int f = 0; f < modify->nfix; ++f) {
+    if (strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
+    FixWallGran *w = static_cast<FixWallGran *>(modify->fix[f]);
+    if (!w->is_mesh_wall()) continue;
+    for (int m = 0; m < w->n_meshes(); ++m) {
+      FixMeshSurface *mesh = w->mesh_list()[m];
+      FixNeighlistMesh *nl = mesh->meshNeighlist();
+      if (!nl) continue;
+      const int ntri = mesh->triMesh()->sizeLocal() + mesh->triMesh()->sizeGhost();
+      for (int t = 0; t < ntri; ++t) {
+        const std::vector<int> &c = nl->get_contact_list(t);
+        for (size_t q = 0; q < c.size(); ++q)
+          if (c[q] < nlocal && slot[c[q]] >= 0) grow_tri_[slot[c[q]]].push_back(TriRef{mesh, t});
+      }
+    }
+  }
+}
+
+/* each shrunk entity grows, in one jump, as far as the overlap threshold and the skin allow */
+void FixMcgFactor::end_of_step()
+{
+  if (ngrow_global_ == 0 || grow_.empty()) return;
+  if (walls_dirty_) collect_wall_neighbours();
+  double **const x = atom->x;
+  double *const radius = atom->radius;
+  const double half_skin = 0.5 * neighbor->skin;
+  double ratio = 0.0;
+  for (size_t k = 0; k < grow_.size(); ++k) {
+    const int i = grow_[k];
+    const double r = radius[i], r_reg = regular_radius(i);
+    if (r >= r_reg) continue;
+    mcg::GrowthLimit g(r, r_reg, growth_);
+    for (int j : grow_nb_[k]) {
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), radius[j], radius[j] < regular_radius(j) * (1.0 - 1e-12));
+    }
+    double delta[3];
+    for (PrimitiveWall *pw : primitive_walls_) g.wall(pw->resolveContact(x[i], r, delta) + r);
+    for (const TriRef &t : grow_tri_[k]) {
+      int barysign;
+      g.wall(t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r);
+    }
+    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
+    const double *h = &grow_hold_[4 * k];
+    const double disp = std::sqrt((x[i][0] - h[0]) * (x[i][0] - h[0]) + (x[i][1] - h[1]) * (x[i][1] - h[1]) +
+                                  (x[i][2] - h[2]) * (x[i][2] - h[2]));
+    g.cap(h[3] + half_skin - disp - r);
+    if (growth_steps_ > 1) g.cap(r_reg / growth_steps_);
+    radius[i] = g.radius();
+    ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
+  }
+  max_overlap_ratio_ = ratio;
 }
 
 void FixMcgFactor::setup_pre_neighbor() { refresh(true); }
+
+/* LIGGGHTS' Modify::setup() resets the property/atom values of all atoms to their defaults
+   in the first run after the property was created (after setup_pre_neighbor): assign again */
+void FixMcgFactor::setup(int) { refresh(true); }
 void FixMcgFactor::pre_neighbor() { refresh(false); }
 
 /* ----------------------------------------------------------------------
@@ -184,8 +377,18 @@ void FixMcgFactor::refresh(bool setup)
   }
   error_all_from_any(bad, msg);
 
-  int flags[2] = {nassigned, (int)unknown.size()}, all[2];
-  MPI_Allreduce(flags, all, 2, MPI_INT, MPI_SUM, world);
+  int flags[3] = {nassigned, (int)unknown.size(), nlocal}, all[3];
+  MPI_Allreduce(flags, all, 3, MPI_INT, MPI_SUM, world);
+  // LIGGGHTS' own lost-atom check counts every decrease as a loss, which coarsening is not;
+  // atom->natoms is kept exact by the MCG fixes, so fewer atoms than that were lost
+  if ((bigint)all[2] < atom->natoms) {
+    char msg[300];
+    snprintf(msg, sizeof msg, "Fix mcg/factor: %ld entities lost (left the domain) by step %ld",
+             (long)(atom->natoms - all[2]), (long)update->ntimestep);
+    if (lost_error_) error->all(FLERR, msg);
+    if (comm->me == 0) error->warning(FLERR, msg);
+    atom->natoms = all[2];
+  }
   if (all[1] > 0) add_levels(unknown);
   if (all[0] > 0 || all[1] > 0) {
     // snap local atoms to the level values
@@ -300,9 +503,33 @@ void FixMcgFactor::grow_level(int n)
 }
 
 /* ----------------------------------------------------------------------
+   restart: refinement and coarsening counters (factors and radii travel with the atoms)
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double buf[3] = {2.0, (double)nrefine_, (double)ncoarsen_};
+  int n = 3 * sizeof(double);
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(buf, sizeof(double), 3, fp);
+}
+
+void FixMcgFactor::restart(char *buf)
+{
+  const double *d = (const double *)buf;
+  if ((int)d[0] >= 2) {
+    nrefine_ = (bigint)d[1];
+    ncoarsen_ = (bigint)d[2];
+  }
+}
+
+/* ----------------------------------------------------------------------
    thermo output
    vector: 1 entities, 2 represented primary particles (sum of l^3), 3 levels,
-           4 smallest factor present, 5 largest factor present
+           4 smallest factor present, 5 largest factor present, 6 entities still shrunk,
+           7 refinements so far, 8 coarsenings so far, 9 largest overlap ratio of a growing
+           entity at the last step (overlap / its diameter, global maximum)
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -318,6 +545,14 @@ void FixMcgFactor::tally()
     if (k >= 0) local[k] += 1.0;
   }
   if (nlev) MPI_Allreduce(local.data(), global.data(), nlev, MPI_DOUBLE, MPI_SUM, world);
+  // shrunk entities and the largest overlap ratio of growers
+  double sl[2] = {0.0, max_overlap_ratio_}, sg[2];
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->radius[i] < regular_radius(i) * (1.0 - 1e-12)) sl[0] += 1.0;
+  MPI_Allreduce(&sl[0], &sg[0], 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&sl[1], &sg[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  n_shrunk_ = sg[0];
+  overlap_ratio_all_ = sg[1];
   n_entities_ = n_represented_ = 0.0;
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(represented_.begin(), represented_.end(), 0.0);
@@ -349,6 +584,10 @@ double FixMcgFactor::compute_vector(int n)
       }
       return n == 3 ? lo : hi;
     }
+    case 5: return n_shrunk_;
+    case 6: return (double)nrefine_;
+    case 7: return (double)ncoarsen_;
+    case 8: return overlap_ratio_all_;
   }
   return 0.0;
 }

@@ -1,12 +1,14 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID all mcg/factor dp d1 [d2 ... dN] [max_levels M]
+   fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_steps N] [lost warn|error] [max_levels M]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
    fix property/atom: ghosts, exchange, restart and dumps come with it). An entity that has
    no factor yet (inserted by any stock command) gets l = D / d_p(type) at the first
    re-neighbouring after its birth. Keeps the set of factor levels present, numbered the
    same on every rank, and a per-atom level index (local + ghost) for the contact models.
+   With 'growth', entities created shrunk by the MCG zones grow back to their regular
+   diameter (l dp) each step, limited by the overlap threshold (physics/growth.h).
 */
 #ifdef FIX_CLASS
 
@@ -31,8 +33,14 @@ class FixMcgFactor : public Fix {
   int setmask();
   void init();
   void setup_pre_neighbor();
+  void setup(int);
   void pre_neighbor();
+  void setup_pre_force(int);
+  void pre_force(int);
+  void end_of_step();
   double compute_vector(int);
+  void write_restart(FILE *);
+  void restart(char *);
   double compute_array(int, int);
 
   // --- what the contact models and the MCG zone fixes use
@@ -47,6 +55,18 @@ class FixMcgFactor : public Fix {
   double *factor() const;  // the per-atom factor (the property's storage)
   class FixPropertyAtom *property() const { return fix_factor_; }
 
+  // the regular (grown) radius of local or ghost atom i
+  double regular_radius(int i) const;
+  // a known level value within the tolerance of l, or l itself
+  double snap(double l) const;
+
+  bool growth_enabled() const { return growth_ > 0.0; }
+  // CG-aware pair contact models register at their init (walls do not count)
+  void register_cg_model(bool is_wall) { if (!is_wall) ++n_cg_models_; }
+  int cg_models() const { return n_cg_models_; }
+  // zone fixes report what they did (global counts)
+  void count_operations(const char *what, bigint n);
+
   // a contact model with 'scaling off' accepts factor 1 only: checked whenever levels appear
   void require_unit_factor(const char *caller) { unit_only_caller_ = caller; }
 
@@ -60,6 +80,24 @@ class FixMcgFactor : public Fix {
   void refresh_min_mass();
   void tally();
   void error_all_from_any(bool mine, const char *msg);
+  void collect_growers();
+  void collect_wall_neighbours();
+
+  // growth (only with the 'growth' keyword)
+  double growth_;                          // overlap threshold, fraction of the current diameter
+  int growth_steps_;
+  bool lost_error_;                        // entities lost: error (else warning)                       // at most r_reg / growth_steps of growth per step
+  bigint ngrow_global_;                    // shrunk entities at the last re-neighbouring
+  std::vector<int> grow_;                  // local shrunk atoms
+  std::vector<std::vector<int> > grow_nb_;  // their neighbours (local + ghost) from the pair list
+  std::vector<double> grow_hold_;          // x, y, z, r at the last neighbour build
+  struct TriRef { class FixMeshSurface *mesh; int tri; };
+  std::vector<std::vector<TriRef> > grow_tri_;
+  std::vector<class PrimitiveWall *> primitive_walls_;
+  bool walls_dirty_;
+  double max_overlap_ratio_;
+  int n_cg_models_;
+  bigint nrefine_, ncoarsen_;
 
   class FixPropertyAtom *fix_factor_;
   std::vector<double> dp_;  // per type, index 1..ntypes
@@ -74,7 +112,7 @@ class FixMcgFactor : public Fix {
   // thermo output, computed at most once per step
   bigint tally_step_;
   std::vector<double> count_, represented_;
-  double n_entities_, n_represented_;
+  double n_entities_, n_represented_, n_shrunk_, overlap_ratio_all_;
 };
 
 }  // namespace LAMMPS_NS

@@ -73,6 +73,7 @@ class ContactTable : protected Pointers {
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
     }
+    if (fix_) fix_->register_cg_model(is_wall_);
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)

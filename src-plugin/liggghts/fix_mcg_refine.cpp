@@ -1,0 +1,62 @@
+/* liggghts-mcg: refinement zone.  GPL-2.0-or-later, as LIGGGHTS. */
+
+#include "fix_mcg_refine.h"
+
+#include <cstdio>
+#include <vector>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_mcg_factor.h"
+#include "mcg_entities.h"
+#include "region.h"
+
+#include "refine_pattern.h"
+
+using namespace LAMMPS_NS;
+
+FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg)
+{
+  if (iarg_ < narg) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every)", arg[iarg_]);
+    error->fix_error(FLERR, this, msg);
+  }
+}
+
+bool FixMcgRefine::wants(int i) const
+{
+  return factor_->factor()[i] > target_ * (1.0 + 1e-9);
+}
+
+int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
+{
+  // the parents are decided before any atom is created (creation appends at nlocal)
+  std::vector<int> parents;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && wants(i) && inside(atom->x[i])) parents.push_back(i);
+
+  for (int p : parents) {
+    const double l = factor_->factor()[p];
+    const mcg::RefinePattern pat = mcg::refine_pattern(l, target_);
+    if (pat.k <= 0) continue;  // unreachable targets are refused in check_levels()
+    // copies: the atom arrays may be reallocated by create_atom
+    const double R = atom->radius[p], m = atom->rmass[p];
+    const double xp[3] = {atom->x[p][0], atom->x[p][1], atom->x[p][2]};
+    const double v[3] = {atom->v[p][0], atom->v[p][1], atom->v[p][2]};
+    const double s = l / pat.child_factor;
+    const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
+    const double r_reg = 0.5 * pat.child_factor * factor_->primary_diameter(atom->type[p]);
+    const double rs = std::min(pat.start_radius * R, r_reg);
+    double m_left = m;
+    for (int c = 0; c < pat.k; ++c) {
+      const double xc[3] = {xp[0] + R * pat.pos[c][0], xp[1] + R * pat.pos[c][1], xp[2] + R * pat.pos[c][2]};
+      const double mc = (c == pat.k - 1) ? m_left : m / pat.k;  // the masses add up to m exactly
+      m_left -= mc;
+      e.create_from(p, xc, rs, pat.child_factor, mc, v, w);
+    }
+    e.remove(p);
+  }
+  return (int)parents.size();
+}

@@ -1,0 +1,37 @@
+/* liggghts-mcg: refinement zone.  GPL-2.0-or-later, as LIGGGHTS.
+
+   fix ID group mcg/refine region R target l every N
+
+   Every N steps, each entity of the group inside region R with a factor above l is replaced
+   by 8 entities of half its factor in the cubic pattern inside its sphere (or, for the
+   cbrt(2) intermediates, by 2 or 4 of the target factor), with its velocity and
+   w_child = w (l_parent / l_child), shrunk to fit and then grown by fix mcg/factor.
+   Repeats in later checks until the target is reached; never finer than the target. */
+#ifdef FIX_CLASS
+
+FixStyle(mcg/refine,FixMcgRefine)
+
+#else
+
+#ifndef LMP_FIX_MCG_REFINE_H
+#define LMP_FIX_MCG_REFINE_H
+
+#include "fix_mcg_zone.h"
+
+namespace LAMMPS_NS {
+
+class FixMcgRefine : public FixMcgZone {
+ public:
+  FixMcgRefine(class LAMMPS *, int, char **);
+  double max_rad(int) { return 0.0; }  // children are smaller than their parent
+
+ protected:
+  bool wants(int i) const;
+  int apply(LIGGGHTS_MCG::Entities &e);
+  const char *what() const { return "refinement"; }
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

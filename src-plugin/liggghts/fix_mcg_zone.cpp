@@ -1,0 +1,159 @@
+/* liggghts-mcg: common part of the MCG zone fixes.  GPL-2.0-or-later, as LIGGGHTS. */
+
+#include "fix_mcg_zone.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_mcg_factor.h"
+#include "force.h"
+#include "mcg_entities.h"
+#include "modify.h"
+#include "region.h"
+#include "update.h"
+
+#include "refine_pattern.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0),
+  levels_checked_(-1), iarg_(3)
+{
+  char msg[300];
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "region") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'region' needs a region ID");
+      const int ir = domain->find_region(arg[iarg + 1]);
+      if (ir < 0) {
+        snprintf(msg, sizeof msg, "unknown region '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      region_ = domain->regions[ir];
+      region_id_ = new char[strlen(arg[iarg + 1]) + 1];
+      strcpy(region_id_, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "target") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'target' needs a factor");
+      target_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (!(target_ >= 1.0)) {
+        snprintf(msg, sizeof msg, "target factor must be >= 1, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "every") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'every' needs a number of steps");
+      every_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (every_ < 1) {
+        snprintf(msg, sizeof msg, "'every' must be >= 1, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else
+      break;  // the subclass' keywords follow
+  }
+  if (!region_) error->fix_error(FLERR, this, "keyword 'region' is required");
+  if (target_ <= 0.0) error->fix_error(FLERR, this, "keyword 'target' is required");
+  if (every_ <= 0) error->fix_error(FLERR, this, "keyword 'every' is required");
+  iarg_ = iarg;
+
+  force_reneighbor = 1;  // as the insertion fixes: atoms are created in pre_exchange
+  next_reneighbor = -1;
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 1;
+}
+
+FixMcgZone::~FixMcgZone() { delete[] region_id_; }
+
+int FixMcgZone::setmask() { return POST_INTEGRATE | PRE_EXCHANGE; }
+
+void FixMcgZone::init()
+{
+  const int ir = domain->find_region(region_id_);
+  if (ir < 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "region '%s' no longer exists", region_id_);
+    error->fix_error(FLERR, this, msg);
+  }
+  region_ = domain->regions[ir];
+  factor_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
+  if (!factor_)
+    error->fix_error(FLERR, this, "needs the per-entity CG factor: define 'fix ID all mcg/factor dp ... growth ...' first");
+  if (!factor_->growth_enabled())
+    error->fix_error(FLERR, this, "needs growth of shrunk entities: add 'growth <threshold>' to fix mcg/factor");
+  if (factor_->cg_models() == 0)
+    error->fix_error(FLERR, this, "needs a CG-aware contact model: 'model hooke/cg' in pair_style gran (and the walls)");
+  levels_checked_ = -1;
+}
+
+bool FixMcgZone::inside(const double *x)
+{
+  double p[3] = {x[0], x[1], x[2]};
+  return region_->match(p);
+}
+
+/* every present factor must be able to reach the target by halving or cbrt(2) steps */
+void FixMcgZone::check_levels()
+{
+  if (levels_checked_ == factor_->levels_version()) return;
+  levels_checked_ = factor_->levels_version();
+  const mcg::LevelSet &lev = factor_->levels();
+  for (int k = 0; k < lev.size(); ++k)
+    if (!mcg::reachable(lev.factor(k), target_)) {
+      char msg[400];
+      snprintf(msg, sizeof msg,
+               "target factor %g cannot be reached from the factor %g present by halving or cbrt(2) bundling "
+               "steps (l^3 ratios must be powers of two)", target_, lev.factor(k));
+      error->fix_error(FLERR, this, msg);
+    }
+}
+
+/* at a check step, after the positions moved: anything to do anywhere? then re-neighbour */
+void FixMcgZone::post_integrate()
+{
+  const bigint step = update->ntimestep;
+  if (step % every_) return;
+  check_levels();
+  region_->prematch();
+  const int nlocal = atom->nlocal;
+  const int *const mask = atom->mask;
+  double **const x = atom->x;
+  int mine = 0;
+  for (int i = 0; i < nlocal && !mine; ++i)
+    if ((mask[i] & groupbit) && wants(i) && region_->match(x[i])) mine = 1;
+  int any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) next_reneighbor = step;
+}
+
+void FixMcgZone::pre_exchange()
+{
+  if (next_reneighbor != update->ntimestep) return;
+  next_reneighbor = -1;
+  LIGGGHTS_MCG::Entities e(lmp, factor_);
+  const int nops = apply(e);
+  e.finish();
+  bigint mine = nops, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  ndone_ += all;
+  factor_->count_operations(what(), all);
+}
+
+double FixMcgZone::compute_scalar() { return (double)ndone_; }
+
+double FixMcgZone::max_rad(int type)
+{
+  // a coarsening zone can make grains up to the target factor
+  if (!factor_) factor_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
+  if (!factor_ || type < 1 || type > atom->ntypes) return 0.0;
+  return 0.5 * target_ * factor_->primary_diameter(type);
+}

@@ -1,0 +1,58 @@
+/* liggghts-mcg: common part of the MCG zone fixes.  GPL-2.0-or-later, as LIGGGHTS.
+
+   fix ID group mcg/refine  region R target l every N [keyword value ...]
+   fix ID group mcg/coarsen region R target l every N [keyword value ...]
+
+   A zone is any LIGGGHTS region plus a target factor, checked every N steps. At a check
+   step the zone counts its candidates (a factor test, then the region test) after the
+   position update; only when some rank has one does it force a re-neighbouring, and it
+   changes entities in pre_exchange, where LIGGGHTS' insertion fixes create atoms. A check
+   step that finds nothing, and every other step, cost nothing more. */
+#ifndef LMP_FIX_MCG_ZONE_H
+#define LMP_FIX_MCG_ZONE_H
+
+#include "fix.h"
+
+namespace LIGGGHTS_MCG {
+class Entities;
+}
+
+namespace LAMMPS_NS {
+
+class FixMcgZone : public Fix {
+ public:
+  FixMcgZone(class LAMMPS *, int, char **);
+  virtual ~FixMcgZone();
+  int setmask();
+  virtual void init();
+  void post_integrate();
+  void pre_exchange();
+  double compute_scalar();   // entities changed by this zone so far
+  double max_rad(int type);  // largest radius this zone can create (neighbour set-up)
+
+  double target() const { return target_; }
+  class Region *region() const { return region_; }
+  bool inside(const double *x);
+
+ protected:
+  // is local atom i one this zone would change now? (factor test only; region tested after)
+  virtual bool wants(int i) const = 0;
+  // change the candidates of this rank; returns the number of operations done locally
+  virtual int apply(LIGGGHTS_MCG::Entities &e) = 0;
+  virtual const char *what() const = 0;  // "refinement" / "coarsening"
+
+  void check_levels();  // every present factor can reach the target (error otherwise)
+
+  class FixMcgFactor *factor_;
+  class Region *region_;
+  char *region_id_;
+  double target_;
+  int every_;
+  bigint ndone_;        // operations so far (global)
+  int levels_checked_;  // version of the factor levels already checked
+  int iarg_;            // first argument after 'every N' (for the subclasses' keywords)
+};
+
+}  // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,85 @@
+/* liggghts-mcg: where the children of a refined grain go (Brandt et al. 2024, 3.3.2).
+ *
+ * Pure C++. A grain of n = l^3 primary particles is split into k children:
+ *  - k = 8 of half its factor (n/8 each) while that is not finer than the target,
+ *    in the cubic pattern: centres at (+-a, +-a, +-a), start radius a, a = R / (1 + sqrt 3)
+ *    (NOTES.md: the 3-D reading of the paper's 2-D pattern);
+ *  - otherwise (n/target = 2 or 4, the cbrt(2) intermediates) k = n/n_target children of the
+ *    target factor: 2 on an axis (start radius R/2) or 4 on a tetrahedron (R/(1+sqrt(3/2))).
+ * Children touch each other and lie inside the parent's current sphere (radius R), so the
+ * refinement creates no overlap that the parent did not already have. The centre of mass is
+ * the parent's centre.
+ */
+#ifndef MCG_REFINE_PATTERN_H
+#define MCG_REFINE_PATTERN_H
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace mcg {
+
+/* children of one refinement, in units of the parent's current radius R */
+struct RefinePattern {
+  int k = 0;                               // number of children (0: nothing to do)
+  double child_factor = 0.0;               // regular factor of every child
+  double start_radius = 0.0;               // start (shrunk) radius / R
+  std::vector<std::array<double, 3>> pos;  // centre offsets / R
+};
+
+/* n as an exact power of two times a reference: returns the exponent, or -1 */
+inline int power_of_two_ratio(double n, double nref)
+{
+  const double r = n / nref;
+  if (r < 1.0 - 1e-5) return -1;
+  const double e = std::round(std::log2(r));
+  return std::fabs(r - std::exp2(e)) <= 1e-5 * r ? (int)e : -1;  // diameters typed with 6 digits
+}
+
+/* can an entity of factor l be refined (or coarsened) to the target by halving / cbrt(2)
+   steps? true when l^3 / target^3 is a power of two (either direction) */
+inline bool reachable(double l, double target)
+{
+  const double n = l * l * l, nt = target * target * target;
+  return n >= nt ? power_of_two_ratio(n, nt) >= 0 : power_of_two_ratio(nt, n) >= 0;
+}
+
+/* the pattern for a grain of factor l refined toward target (l > target). Returns k = 0 if
+   there is nothing to do, k = -1 if the target cannot be reached by halving steps */
+inline RefinePattern refine_pattern(double l, double target)
+{
+  RefinePattern p;
+  const double n = l * l * l, nt = target * target * target;
+  if (n <= nt * (1.0 + 1e-9)) return p;
+  const int e = power_of_two_ratio(n, nt);
+  if (e < 0) { p.k = -1; return p; }
+  if (e >= 3) {
+    p.k = 8;
+    p.child_factor = l / 2.0;
+    const double a = 1.0 / (1.0 + std::sqrt(3.0));
+    p.start_radius = a;
+    for (int sx = -1; sx <= 1; sx += 2)
+      for (int sy = -1; sy <= 1; sy += 2)
+        for (int sz = -1; sz <= 1; sz += 2) p.pos.push_back({sx * a, sy * a, sz * a});
+  } else if (e == 2) {
+    p.k = 4;
+    p.child_factor = target;
+    const double rs = 1.0 / (1.0 + std::sqrt(1.5));
+    const double c = (1.0 - rs) / std::sqrt(3.0);  // centre distance (1 - rs), along (+-1,+-1,+-1)/sqrt 3
+    p.start_radius = rs;
+    p.pos = {{{c, c, c}}, {{c, -c, -c}}, {{-c, c, -c}}, {{-c, -c, c}}};
+  } else {  // e == 1
+    p.k = 2;
+    p.child_factor = target;
+    p.start_radius = 0.5;
+    p.pos = {{{0.5, 0.0, 0.0}}, {{-0.5, 0.0, 0.0}}};
+  }
+  return p;
+}
+
+/* factor of the grain made by bundling two entities of factor l: cbrt(2 l^3) */
+inline double bundled_factor(double l) { return std::cbrt(2.0 * l * l * l); }
+
+}  // namespace mcg
+
+#endif

@@ -1,0 +1,460 @@
+"""Multi-level coarse graining: refinement and coarsening zones, growth, conservation, MPI,
+restart, and the hard cases (stability tests with asserted bounds)."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mcg_harness as H  # noqa: E402
+
+DP, RHO, KN = 0.001, 2500.0, 1000.0
+MP = RHO * math.pi / 6 * DP ** 3  # primary particle mass
+
+
+def base(lx=0.012, ly=0.012, lz=0.03, boundary="p p f", law="l2", growth=0.015, mu=0.5, gravity=True,
+         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1):
+    s = """atom_style    granular
+atom_modify   map array
+boundary      {boundary}
+newton        off
+communicate   single vel yes
+units         si
+region        domain block 0 {lx} 0 {ly} 0 {lz} units box
+create_box    2 domain
+neighbor      {skin} bin
+neigh_modify  delay 0
+fix  m1 all property/global kn peratomtypepair 2 {kn} {kn} {kn} {kn}
+fix  m2 all property/global kt peratomtypepair 2 {kn} {kn} {kn} {kn}
+fix  m3 all property/global coefficientRestitution peratomtypepair 2 0.9 0.9 0.9 0.9
+fix  m4 all property/global coefficientFriction peratomtypepair 2 {mu} {mu} {mu} {mu}
+fix  cg all mcg/factor dp {dp} growth {growth} growth_steps {gs} lost error
+pair_style  gran model hooke/cg tangential history/cg scaling {law}
+pair_coeff  * *
+timestep    {dt}
+fix  integr all nve/sphere
+compute pl all pair/gran/local delta
+compute dmax all reduce max c_pl[1]
+compute rke all erotate/sphere
+variable etot equal ke+c_rke
+variable px equal mass(all)*vcm(all,x)
+variable py equal mass(all)*vcm(all,y)
+variable pz equal mass(all)*vcm(all,z)
+thermo_style custom step atoms ke c_rke v_etot
+thermo 10000
+""".format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps)
+    wall = "model hooke/cg tangential history/cg"
+    if floor and not mesh_floor:
+        s += "fix floor all wall/gran %s primitive type 2 zplane 0.0 scaling %s\n" % (wall, law)
+    if mesh_floor:
+        s += "fix fmesh all mesh/surface file floor.stl type 2\n"
+        s += "fix floor all wall/gran %s mesh n_meshes 1 meshes fmesh scaling %s\n" % (wall, law)
+    if lid:
+        s += "fix lid all wall/gran %s primitive type 2 zplane %g scaling %s\n" % (wall, lz, law)
+    if gravity:
+        s += "fix grav all gravity 9.81 vector 0 0 -1\n"
+    return s
+
+
+def fill(d, frac, zlo, zhi, lx=0.012, ly=0.012, seed_k=0):
+    primes = [15485863, 15485867, 49979687, 49979693]
+    return """fix pts all particletemplate/sphere {p1} atom_type 1 density constant {rho} radius constant {r}
+fix pdd all particledistribution/discrete {p2} 1 pts 1.0
+region fillr block 0 {lx} 0 {ly} {zlo} {zhi} units box
+fix ins all insert/pack seed {p3} distributiontemplate pdd insert_every once overlapcheck yes volumefraction_region {f} region fillr
+""".format(p1=primes[seed_k], p2=primes[seed_k + 1], p3=primes[seed_k + 2], rho=RHO, r=d / 2, lx=lx, ly=ly,
+           zlo=zlo, zhi=zhi, f=frac)
+
+
+def floor_stl(lx, ly):
+    a = -0.001
+    lines = ["solid floor"]
+    for t in [((a, a, 0), (lx - a, a, 0), (lx - a, ly - a, 0)), ((a, a, 0), (lx - a, ly - a, 0), (a, ly - a, 0))]:
+        lines += ["facet normal 0 0 1", " outer loop"] + ["  vertex %g %g %g" % v for v in t] + [" endloop", "endfacet"]
+    return "\n".join(lines + ["endsolid floor"]) + "\n"
+
+
+STATE = 'run 0 post no\nprint "MCG {tag} $(count(all)) $(mass(all)) $(f_cg[2]) $(f_cg[6]) $(f_cg[7]) $(f_cg[8]) ' \
+        '$(v_px) $(v_py) $(v_pz) $(v_etot)"\n'
+
+
+def state(out, tag):
+    v = H.marked(out, tag)
+    return dict(n=v[0], mass=v[1], rep=v[2], shrunk=v[3], nref=v[4], ncoa=v[5], p=v[6:9], e=v[9])
+
+
+def series(path):
+    return H.read_table(path)
+
+
+def work_bound(n_children, d_child, threshold, z=12, start=math.sqrt(3) - 1):
+    """the most work the growth rule can do: every child pushes each of z neighbours with at
+    most kn * threshold * d over its radial growth (1 - start) d / 2"""
+    return n_children * z * KN * threshold * d_child * 0.5 * (1 - start) * d_child
+
+
+class RefineDenseBed(unittest.TestCase):
+    """Hard case 1: refine every grain of a dense settled bed at once."""
+
+    def run_case(self, threshold, mesh=False):
+        s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh) + fill(0.002, 0.3, 0.001, 0.039, seed_k=0)
+        s += """
+run 70000
+region core block 0 0.012 0 0.012 0.004 0.012 units box
+variable phi equal count(all,core)*{vg}/(0.012*0.012*0.008)
+print "MCG phi $(v_phi)"
+""".format(vg=math.pi / 6 * 0.002 ** 3) + STATE.format(tag="before") + """
+unfix m4
+fix  m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+region everything block INF INF INF INF INF INF units box
+fix ref all mcg/refine region everything target 1 every 100
+fix track all ave/time 10 1 10 v_etot c_dmax f_cg[6] f_cg[9] file track.txt
+run 80000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s, files={"floor.stl": floor_stl(0.012, 0.012)} if mesh else None)
+        b, a = state(out, "before"), state(out, "after")
+        phi = H.marked(out, "phi")[0]
+        tr = series(os.path.join(wd, "track.txt"))
+        return b, a, phi, tr
+
+    def check(self, threshold, mesh=False):
+        b, a, phi, tr = self.run_case(threshold, mesh)
+        self.assertGreaterEqual(phi, 0.58, "bed not dense enough for the hard case")
+        # every grain refined into 8, nothing lost, mass and represented count exact
+        self.assertEqual(a["n"], 8 * b["n"])
+        self.assertEqual(a["nref"], b["n"])
+        self.assertEqual(a["rep"], b["rep"])
+        self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
+        # all children grew back to their regular size
+        self.assertEqual(a["shrunk"], 0)
+        e = [r[1] for r in tr]
+        dmax = [r[2] for r in tr]
+        w = work_bound(a["n"], DP, threshold)
+        # bounds: kinetic energy peak below 10% of the growth rule's work bound; the largest
+        # overlap below (10 thresholds + 1%) of the child diameter; the bed at rest again
+        self.assertLess(max(e), 0.1 * w, "KE peak %g vs work bound %g" % (max(e), w))
+        self.assertLess(max(dmax) / DP, 10 * threshold + 0.01, "largest overlap %g" % max(dmax))
+        self.assertLess(e[-1], 1e-2 * max(e), "bed did not settle again")
+        return b, a, max(e), w, max(dmax)
+
+    def test_threshold_hopper(self):
+        self.check(0.015)
+
+    def test_threshold_wurster(self):
+        self.check(0.001)
+
+    def test_mesh_floor(self):
+        self.check(0.015, mesh=True)
+
+
+def gas(n_d, d, frac, lx, ly, lz, seed_k=0):
+    return fill(d, frac, 0.0005, lz - 0.0005, lx=lx, ly=ly, seed_k=seed_k)
+
+
+class Conservation(unittest.TestCase):
+    """Hard case 4 and the conservation laws: a bed cycling through a coarsening and a
+    refinement zone; mass, momentum and represented particles exact."""
+
+    def cycle_script(self, nsteps, periodic_z=True):
+        lx, ly, lz = 0.03, 0.01, 0.01
+        s = base(lx=lx, ly=ly, lz=lz, boundary="p p p" if periodic_z else "p p f", gravity=False,
+                 floor=not periodic_z, lid=not periodic_z, mu=0.3)
+        s += fill(0.001, 0.3, 0.0005 if not periodic_z else 0.0, lz - (0.0005 if not periodic_z else 0.0), lx=lx, ly=ly)
+        s += """
+run 1
+velocity all set 0.3 0 0 sum yes units box
+run 1000
+region coa block 0 0.01 INF INF INF INF units box
+region ref block 0.02 0.03 INF INF INF INF units box
+fix coarse all mcg/coarsen region coa target 2 every 50
+fix fine all mcg/refine region ref target 1 every 50
+""" + STATE.format(tag="before") + """
+fix track all ave/time 1000 1 1000 f_cg[1] f_cg[2] f_cg[7] f_cg[8] v_px v_py v_pz file track.txt
+variable zmin equal bound(all,zmin)
+variable zmax equal bound(all,zmax)
+fix zb all ave/time 100 1 100 v_zmin v_zmax file zb.txt
+run {n}
+""".format(n=nsteps) + STATE.format(tag="after")
+        return s
+
+    def test_cycle_walls_1e5_steps(self):
+        wd, out = H.run(self.cycle_script(100000, periodic_z=False))
+        b, a = state(out, "before"), state(out, "after")
+        tr = series(os.path.join(wd, "track.txt"))
+        self.assertGreater(a["nref"], 50, "the bed did not cycle through the refinement zone")
+        self.assertGreater(a["ncoa"], 50, "the bed did not cycle through the coarsening zone")
+        self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
+        for row in tr:
+            self.assertEqual(row[2], b["rep"], "represented primary particles changed at step %d" % row[0])
+        zb = series(os.path.join(wd, "zb.txt"))
+        self.assertGreater(min(r[1] for r in zb), 0.0, "an entity centre below the floor")
+        self.assertLess(max(r[2] for r in zb), 0.01, "an entity centre above the lid")
+
+    def test_momentum_exact_periodic(self):
+        # no walls, no gravity: the pair forces and every MCG operation conserve momentum
+        wd, out = H.run(self.cycle_script(20000, periodic_z=True))
+        b, a = state(out, "before"), state(out, "after")
+        self.assertGreater(a["nref"] + a["ncoa"], 20)
+        pscale = b["mass"] * 0.3
+        for k in range(3):
+            self.assertLess(abs(a["p"][k] - b["p"][k]) / pscale, 1e-12, "momentum component %d" % k)
+        self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
+        self.assertEqual(a["rep"], b["rep"])
+
+    def test_mpi_zone_across_processor_boundary(self):
+        # hard case 7: zones span the processor boundaries (x split in 2 or 3)
+        for np_ in (2, 3):
+            with self.subTest(np=np_):
+                s = self.cycle_script(20000, periodic_z=True).replace(
+                    "create_box    2 domain", "create_box    2 domain\nprocessors %d 1 1" % np_)
+                wd, out = H.run(s, nprocs=np_)
+                b, a = state(out, "before"), state(out, "after")
+                self.assertGreater(a["nref"] + a["ncoa"], 20)
+                self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
+                self.assertEqual(a["rep"], b["rep"])
+                for k in range(3):
+                    self.assertLess(abs(a["p"][k] - b["p"][k]) / (b["mass"] * 0.3), 1e-12)
+
+    def test_zone_across_periodic_boundary(self):
+        # hard case 9: a refinement zone made of two blocks at both ends of the periodic x range
+        s = self.cycle_script(20000, periodic_z=True).replace(
+            "region ref block 0.02 0.03 INF INF INF INF units box",
+            "region ref1 block 0.025 0.03 INF INF INF INF units box\n"
+            "region ref2 block 0 0.003 INF INF INF INF units box\nregion ref union 2 ref1 ref2 units box").replace(
+            "region coa block 0 0.01 INF INF INF INF units box", "region coa block 0.008 0.018 INF INF INF INF units box")
+        wd, out = H.run(s)
+        b, a = state(out, "before"), state(out, "after")
+        self.assertGreater(a["nref"], 10)
+        self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
+        self.assertEqual(a["rep"], b["rep"])
+        for k in range(3):
+            self.assertLess(abs(a["p"][k] - b["p"][k]) / (b["mass"] * 0.3), 1e-12)
+
+
+def single(i, x, y, z, d, vx=0.0, vy=0.0, vz=0.0):
+    return ("create_atoms 1 single %.12g %.12g %.12g units box\nset atom %d diameter %.12g density %g\n"
+            "set atom %d vx %g vy %g vz %g\n") % (x, y, z, i, d, RHO, i, vx, vy, vz)
+
+
+def levels_of(out, tag, nlev=6):
+    """'MCG tag' line with f_cg[k][1], f_cg[k][2] pairs"""
+    v = H.marked(out, tag)
+    return {round(v[2 * k], 6): v[2 * k + 1] for k in range(len(v) // 2) if v[2 * k + 1] > 0}
+
+
+LEVELS = 'run 0 post no\nprint "MCG {tag} ' + " ".join("$(f_cg[%d][1]) $(f_cg[%d][2])" % (k, k) for k in range(1, 9)) + '"\n'
+
+
+class Pairing(unittest.TestCase):
+    def test_odd_counts_and_lone_entities(self):
+        # hard case 6: three entities touching in a row pair once (two merge, one waits); a far
+        # lone entity and an entity alone in a second zone never change
+        s = base(lx=0.03, ly=0.03, lz=0.03, boundary="f f f", gravity=False, floor=False)
+        s += single(1, 0.005, 0.005, 0.005, DP) + single(2, 0.006, 0.005, 0.005, DP) + single(3, 0.007, 0.005, 0.005, DP)
+        s += single(4, 0.02, 0.02, 0.02, DP) + single(5, 0.025, 0.005, 0.005, DP)
+        s += """
+region coa block 0 0.015 INF INF INF INF units box
+region coa2 block 0.015 0.03 INF INF INF INF units box
+fix c1 all mcg/coarsen region coa target 2 every 10
+fix c2 all mcg/coarsen region coa2 target 2 every 10
+run 2000
+""" + LEVELS.format(tag="lev") + STATE.format(tag="after")
+        wd, out = H.run(s)
+        lev = levels_of(out, "lev")
+        a = state(out, "after")
+        # 1+2 -> one grain of 2^(1/3); 3 waits next to it but has another factor: no pair
+        self.assertEqual(lev.get(1.0), 3)
+        self.assertEqual(lev.get(round(2 ** (1 / 3), 6)), 1)
+        self.assertEqual(a["ncoa"], 1)
+        self.assertEqual(a["rep"], 5)
+
+    def test_intermediate_factors_mixed_contacts(self):
+        # hard case 5: coarsening a settled bed to 2^(2/3) leaves 1, 2^(1/3), 2^(2/3) in contact;
+        # refining grains of factor 2^(5/3) (n = 32) to 1 goes through 8 x n = 4, then 4 x n = 1
+        s = base(lz=0.02, growth=0.015) + fill(0.001, 0.3, 0.001, 0.019)
+        s += """
+run 40000
+region all2 block INF INF INF INF INF INF units box
+fix coarse all mcg/coarsen region all2 target {t} every 200
+fix track all ave/time 100 1 100 v_etot c_dmax file track.txt
+run 30000
+""".format(t=2 ** (2 / 3)) + LEVELS.format(tag="lev") + STATE.format(tag="after")
+        wd, out = H.run(s)
+        lev = levels_of(out, "lev")
+        a = state(out, "after")
+        self.assertTrue(round(2 ** (2 / 3), 6) in lev and len(lev) >= 2, "levels %s" % lev)
+        self.assertEqual(sum(n * round(l ** 3) for l, n in lev.items()), a["rep"])
+        tr = series(os.path.join(wd, "track.txt"))
+        self.assertLess(max(r[2] for r in tr) / DP, 0.15 + 0.01)
+        self.assertLess(max(r[1] for r in tr), 0.1 * work_bound(a["rep"], DP, 0.015))
+
+        l5 = 2 ** (5 / 3)
+        s = base(lx=0.03, ly=0.03, lz=0.03, boundary="p p p", gravity=False, floor=False)
+        s += single(1, 0.01, 0.01, 0.01, l5 * DP) + single(2, 0.02, 0.02, 0.02, l5 * DP)
+        s += """
+region all2 block INF INF INF INF INF INF units box
+fix fine all mcg/refine region all2 target 1 every 20
+run 3000
+""" + LEVELS.format(tag="lev") + STATE.format(tag="after")
+        wd, out = H.run(s)
+        lev = levels_of(out, "lev")
+        a = state(out, "after")
+        self.assertEqual(lev, {1.0: 64})
+        self.assertEqual(a["nref"], 2 + 16)
+        self.assertEqual(a["rep"], 64)
+
+
+class Walls(unittest.TestCase):
+    def test_refine_touching_walls(self):
+        # hard case 2: grains resting on a mesh floor and against a primitive side wall are
+        # refined: no child centre beyond a wall, the overlaps stay bounded
+        files = {"floor.stl": floor_stl(0.012, 0.012)}
+        s = base(boundary="f p f", mesh_floor=True, lz=0.02) + \
+            "fix side all wall/gran model hooke/cg tangential history/cg primitive type 2 xplane 0.0 scaling l2\n" + \
+            "fix side2 all wall/gran model hooke/cg tangential history/cg primitive type 2 xplane 0.012 scaling l2\n" + \
+            fill(0.002, 0.3, 0.001, 0.019)
+        s += """
+run 40000
+region all2 block INF INF INF INF INF INF units box
+fix fine all mcg/refine region all2 target 1 every 100
+variable xmin equal bound(all,xmin)
+variable zmin equal bound(all,zmin)
+fix wb all ave/time 10 1 10 v_xmin v_zmin c_dmax file wb.txt
+run 10000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s, files=files)
+        a = state(out, "after")
+        wb = series(os.path.join(wd, "wb.txt"))
+        self.assertGreater(a["nref"], 100)
+        self.assertGreater(min(r[1] for r in wb), 0.0)
+        self.assertGreater(min(r[2] for r in wb), 0.0)
+        self.assertLess(max(r[3] for r in wb) / DP, 0.15 + 0.01)
+
+
+class FastAndTimestep(unittest.TestCase):
+    def test_fast_grains_enter_refinement_zone(self):
+        # hard case 10: grains of factor 2 at 5 m/s fly into a refinement zone and hit a wall;
+        # the kinetic energy never exceeds its initial value, overlaps stay bounded
+        s = base(lx=0.02, ly=0.02, lz=0.06, boundary="p p f", gravity=False, lid=False, dt=2e-6)
+        for k in range(12):
+            s += single(k + 1, 0.003 + 0.004 * (k % 4), 0.004 + 0.006 * (k // 4), 0.05, 0.002, vz=-5.0)
+        s += """
+region zone block INF INF INF INF 0 0.02 units box
+fix fine all mcg/refine region zone target 1 every 5
+fix track all ave/time 5 1 5 v_etot c_dmax file track.txt
+run 15000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s)
+        a = state(out, "after")
+        tr = series(os.path.join(wd, "track.txt"))
+        e0 = 12 * 0.5 * 8 * MP * 25.0
+        self.assertEqual(a["nref"], 12)
+        self.assertLess(max(r[1] for r in tr), 1.0001 * e0)
+        # head-on wall impact of a 1 mm grain at 5 m/s: delta = v sqrt(m/kn)*exp(..) ~ 18%
+        self.assertLess(max(r[2] for r in tr) / DP, 0.25)
+
+    def test_l2_mixed_factors_timestep_check(self):
+        # hard case 8: l2 with factors 1, 2, 4 together; the shortest collision time is the
+        # finest level's; a time step above the fraction is warned about
+        s = base(lz=0.03, law="l2", dt=3e-6)
+        s += single(1, 0.003, 0.003, 0.01, 0.001) + single(2, 0.008, 0.008, 0.01, 0.002) + \
+            single(3, 0.006, 0.006, 0.02, 0.004)
+        s += "run 2000\ntimestep 2e-5\nrun 100\n"
+        wd, out = H.run(s)
+        tc1 = H.t_collision(KN, MP / 2, 0.9)
+        lines = [l for l in out.splitlines() if "shortest collision time" in l]
+        self.assertTrue(lines)
+        self.assertIn("factor 1,", lines[0])
+        self.assertAlmostEqual(float(lines[0].split("collision time")[1].split()[0]), tc1, delta=1e-3 * tc1)
+        self.assertIn("exceeds", out.split("timestep 2e-5")[-1] if "timestep 2e-5" in out else out)
+
+
+class Restart(unittest.TestCase):
+    def test_restart_keeps_shrunk_state_and_statistics(self):
+        s = base(lz=0.03) + fill(0.002, 0.3, 0.001, 0.029)
+        s += """
+run 30000
+region all2 block INF INF INF INF INF INF units box
+fix fine all mcg/refine region all2 target 1 every 100
+run 101
+""" + STATE.format(tag="before") + LEVELS.format(tag="levb") + "write_restart mid.restart\n"
+        wd, out = H.run(s)
+        b = state(out, "before")
+        self.assertGreater(b["shrunk"], 0, "nothing shrunk at the restart point")
+        s2 = "atom_style granular\natom_modify map array\ncommunicate single vel yes\nnewton off\n" \
+             "read_restart mid.restart\n" + base().split("create_box    2 domain\n", 1)[1].replace(
+                 "fix  grav all", "fix  grav all") + """
+region all2 block INF INF INF INF INF INF units box
+fix fine all mcg/refine region all2 target 1 every 100
+""" + STATE.format(tag="after") + LEVELS.format(tag="leva")
+        wd, out2 = H.run(s2, workdir=wd)
+        a = state(out2, "after")
+        for k in ("n", "rep", "shrunk", "nref", "ncoa"):
+            self.assertEqual(a[k], b[k], k)
+        self.assertAlmostEqual(a["mass"], b["mass"], delta=1e-15)
+        self.assertEqual(levels_of(out, "levb"), levels_of(out2, "leva"))
+
+
+class BadInput(unittest.TestCase):
+    def fails(self, tail, *needles, pre=""):
+        s = base(lz=0.02, growth=0.015) + pre + single(1, 0.006, 0.006, 0.005, 0.002) + tail + "run 10\n"
+        _, out = H.run(s, expect_fail=True)
+        for n in needles:
+            self.assertIn(n, out)
+
+    def test_unknown_region(self):
+        self.fails("fix f all mcg/refine region nowhere target 1 every 10\n", "mcg/refine", "unknown region 'nowhere'")
+
+    def test_target_below_one(self):
+        self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target 0.5 every 10\n",
+                   "target factor must be >= 1", "0.5")
+
+    def test_unreachable_target(self):
+        self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 3 every 10\n",
+                   "target factor 3 cannot be reached", "factor 2")
+
+    def test_needs_growth(self):
+        s = base(lz=0.02).replace("growth 0.015", "") + single(1, 0.006, 0.006, 0.005, 0.002) + \
+            "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10\nrun 10\n"
+        _, out = H.run(s, expect_fail=True)
+        self.assertIn("growth", out)
+
+    def test_needs_factor_fix_and_cg_model(self):
+        s = "".join(l + "\n" for l in base(lz=0.02).splitlines() if "mcg/factor" not in l).replace(
+            "scaling l2", "scaling off") + single(1, 0.006, 0.006, 0.005, 0.001) + \
+            "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10\nrun 10\n"
+        _, out = H.run(s, expect_fail=True)
+        self.assertIn("mcg/factor", out)
+        s = base(lz=0.02).replace("model hooke/cg tangential history/cg scaling l2", "model hooke/stiffness tangential history") + \
+            "fix m6 all property/global gamman peratomtypepair 2 1 1 1 1\nfix m7 all property/global gammat peratomtypepair 2 1 1 1 1\n" + \
+            single(1, 0.006, 0.006, 0.005, 0.001) + \
+            "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10\nrun 10\n"
+        _, out = H.run(s, expect_fail=True)
+        self.assertIn("CG-aware contact model", out)
+
+    def test_overlapping_zones_refinement_wins(self):
+        # documented priority: where a coarsening zone (target 2) overlaps a refinement zone
+        # (target 1), nothing is coarsened inside the refinement zone
+        s = base(lz=0.02) + fill(0.001, 0.3, 0.001, 0.019) + """
+run 20000
+region all2 block INF INF INF INF INF INF units box
+region low block INF INF INF INF INF 0.004 units box
+fix coarse all mcg/coarsen region all2 target 2 every 100
+fix fine all mcg/refine region low target 1 every 100
+run 20000
+group lowg region low
+compute fm lowg reduce max f_cgFactor
+compute fa all reduce max f_cgFactor
+thermo_style custom step c_fm c_fa
+run 0 post no
+print "MCG low $(count(lowg)) $(c_fm) $(c_fa)"
+"""
+        wd, out = H.run(s)
+        n, fmax_low, fmax_all = H.marked(out, "low")
+        self.assertGreater(n, 0)
+        self.assertEqual(fmax_low, 1.0)
+        self.assertGreater(fmax_all, 1.5, "nothing was coarsened outside the refinement zone")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
