@@ -35,3 +35,12 @@ add_test(NAME example.mixed_bed
 set_tests_properties(example.mixed_bed PROPERTIES ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>"
                      LABELS example TIMEOUT 900 PASS_REGULAR_EXPRESSION "MCG entities [0-9]+ represented [0-9]+"
                      FAIL_REGULAR_EXPRESSION "ERROR")
+
+# multi-level coarse graining: zones, growth, conservation, hard cases
+mcg_integration_test(mcg.refine_dense_bed test_mcg RefineDenseBed)
+mcg_integration_test(mcg.conservation test_mcg Conservation)
+mcg_integration_test(mcg.pairing test_mcg Pairing)
+mcg_integration_test(mcg.walls test_mcg Walls)
+mcg_integration_test(mcg.fast_and_timestep test_mcg FastAndTimestep)
+mcg_integration_test(mcg.restart test_mcg Restart)
+mcg_integration_test(mcg.bad_input test_mcg BadInput)

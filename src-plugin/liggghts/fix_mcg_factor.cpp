@@ -53,6 +53,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   growth_(0.0),
   growth_steps_(1),
   lost_error_(false),
+  tag_floor_(0),
   ngrow_global_(0),
   walls_dirty_(true),
   max_overlap_ratio_(0.0),

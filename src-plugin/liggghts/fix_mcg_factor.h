@@ -64,6 +64,10 @@ class FixMcgFactor : public Fix {
   // CG-aware pair contact models register at their init (walls do not count)
   void register_cg_model(bool is_wall) { if (!is_wall) ++n_cg_models_; }
   int cg_models() const { return n_cg_models_; }
+  // the highest tag given to an entity this run (tags of removed entities are not reused
+  // within a step, see mcg_entities.cpp)
+  int tag_floor() const { return tag_floor_; }
+  void set_tag_floor(int t) { tag_floor_ = t; }
   // zone fixes report what they did (global counts)
   void count_operations(const char *what, bigint n);
 
@@ -98,6 +102,7 @@ class FixMcgFactor : public Fix {
   double max_overlap_ratio_;
   int n_cg_models_;
   bigint nrefine_, ncoarsen_;
+  int tag_floor_;
 
   class FixPropertyAtom *fix_factor_;
   std::vector<double> dp_;  // per type, index 1..ntypes

@@ -106,6 +106,12 @@ class ContactTable : protected Pointers {
     return tab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
   }
 
+  /* once per pass (pair style): build the table when a level appeared, contacts or not */
+  inline void refresh()
+  {
+    if (fix_ && version_ != fix_->levels_version()) build();
+  }
+
   mcg::Scaling scaling() const { return scaling_; }
 
  private:

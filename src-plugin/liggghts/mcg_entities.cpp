@@ -95,8 +95,36 @@ int Entities::create_merged(int a, int b, const double *x, double r, double l, c
   return m;
 }
 
+void Entities::assign_tags()
+{
+  int *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  int maxtag = 0, nnew = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    maxtag = std::max(maxtag, tag[i]);
+    if (tag[i] == 0) ++nnew;
+  }
+  int maxall = 0, before = 0;
+  MPI_Allreduce(&maxtag, &maxall, 1, MPI_INT, MPI_MAX, world);
+  MPI_Scan(&nnew, &before, 1, MPI_INT, MPI_SUM, world);
+  int total = 0;
+  MPI_Allreduce(&nnew, &total, 1, MPI_INT, MPI_SUM, world);
+  const int base = std::max(maxall, factor_->tag_floor());
+  int next = base + before - nnew + 1;
+  for (int i = 0; i < nlocal; ++i)
+    if (tag[i] == 0) tag[i] = next++;
+  factor_->set_tag_floor(base + total);
+}
+
 bigint Entities::finish()
 {
+  bigint mine[2] = {(bigint)ncreated_, (bigint)doomed_.size()}, all[2];
+  MPI_Allreduce(mine, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all[0] == 0 && all[1] == 0) return 0;
+  // tags first, above every tag that existed this step (also those removed by another zone
+  // before): a new entity never takes the tag of one removed in the same step, to which a
+  // neighbour's contact history may still point
+  if (all[0] > 0) assign_tags();
   // delete from the highest index down: the last atom moves into each hole
   std::sort(doomed_.begin(), doomed_.end(), std::greater<int>());
   doomed_.erase(std::unique(doomed_.begin(), doomed_.end()), doomed_.end());
@@ -104,12 +132,8 @@ bigint Entities::finish()
     atom->avec->copy(atom->nlocal - 1, i, 1);
     atom->nlocal--;
   }
-  bigint mine[2] = {(bigint)ncreated_, (bigint)doomed_.size()}, all[2];
-  MPI_Allreduce(mine, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
   doomed_.clear();
   ncreated_ = 0;
-  if (all[0] == 0 && all[1] == 0) return 0;
-  atom->tag_extend();
   atom->natoms += all[0] - all[1];
   if (atom->map_style) {
     atom->nghost = 0;

@@ -41,6 +41,7 @@ class Entities : protected Pointers {
 
  private:
   int new_atom(int from, const double *x);
+  void assign_tags();
   void inherit(int m, int a, int b, double wa);
 
   FixMcgFactor *factor_;

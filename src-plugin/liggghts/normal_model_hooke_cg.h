@@ -92,7 +92,7 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
   {
     if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_NORMAL_MODEL;
   }
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { table_.refresh(); }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
   // the scaled friction for the CG-aware tangential model (same table)

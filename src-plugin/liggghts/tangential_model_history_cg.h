@@ -3,9 +3,12 @@
 
    ... tangential history/cg
 
-   The tangential spring kt and damping gamma_t come from the normal model (hooke/cg); as in
-   the paper's eq. (4) the Coulomb limit caps spring and dashpot force together (stock
-   'history' caps only the spring). The friction coefficient comes from the same per-level table, so that 'scaling sds-fric' applies
+   The tangential spring kt and damping gamma_t come from the normal model (hooke/cg); the
+   Coulomb limit caps the spring force and the dashpot acts while sticking, as in LIGGGHTS'
+   'history' (capping spring and dashpot together, a literal reading of the paper's eq. 4,
+   broke momentum conservation in tests with contacts across periodic boundaries, where
+   each side keeps its own copy of the contact history). The friction coefficient
+   comes from the same per-level table, so that 'scaling sds-fric' applies
    mu_g = mu_p / sqrt(l) (mean of the two same-factor values for mixed contacts). */
 #ifdef TANGENTIAL_MODEL
 TANGENTIAL_MODEL(TANGENTIAL_HISTORY_CG,history/cg,20)
@@ -65,25 +68,32 @@ class TangentialModel<TANGENTIAL_HISTORY_CG> : public TangentialModelBase {
     const double xmu = sidata.is_wall ? table_.wall(sidata.itype, sidata.jtype, sidata.i).mu
                                       : table_.pair(sidata.itype, sidata.jtype, sidata.i, sidata.j).mu;
 
-    // paper eq. (4): F_t = min(|kt xi + gamma_t v_t|, mu |F_n|), spring and dashpot capped together
-    const double gammat = sidata.gammat;
-    double Ft1 = -(kt * shear[0] + gammat * sidata.vtr1);
-    double Ft2 = -(kt * shear[1] + gammat * sidata.vtr2);
-    double Ft3 = -(kt * shear[2] + gammat * sidata.vtr3);
-    const double Ft_mag = std::sqrt(Ft1 * Ft1 + Ft2 * Ft2 + Ft3 * Ft3);
+    // Coulomb friction on the spring force (as LIGGGHTS' 'history'): sliding caps the spring
+    // at mu |F_n| and keeps the displacement consistent with it; the dashpot acts while sticking
+    const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+    double Ft1 = -kt * shear[0];
+    double Ft2 = -kt * shear[1];
+    double Ft3 = -kt * shear[2];
+    const double Ft_shear = kt * shrmag;
     const double Ft_friction = xmu * std::fabs(sidata.Fn);
-
-    if (Ft_mag > Ft_friction) {
-      // sliding: scale to the Coulomb limit; keep the spring consistent with it
-      const double ratio = Ft_friction / Ft_mag;
-      Ft1 *= ratio;
-      Ft2 *= ratio;
-      Ft3 *= ratio;
-      if (sidata.computeflag && sidata.shearupdate && kt > 0.0) {
-        shear[0] = -(Ft1 + gammat * sidata.vtr1) / kt;
-        shear[1] = -(Ft2 + gammat * sidata.vtr2) / kt;
-        shear[2] = -(Ft3 + gammat * sidata.vtr3) / kt;
-      }
+    if (Ft_shear > Ft_friction) {
+      if (shrmag != 0.0) {
+        const double ratio = Ft_friction / Ft_shear;
+        Ft1 *= ratio;
+        Ft2 *= ratio;
+        Ft3 *= ratio;
+        if (sidata.computeflag && sidata.shearupdate) {
+          shear[0] = -Ft1 / kt;
+          shear[1] = -Ft2 / kt;
+          shear[2] = -Ft3 / kt;
+        }
+      } else
+        Ft1 = Ft2 = Ft3 = 0.0;
+    } else {
+      const double gammat = sidata.gammat;
+      Ft1 -= gammat * sidata.vtr1;
+      Ft2 -= gammat * sidata.vtr2;
+      Ft3 -= gammat * sidata.vtr3;
     }
 
     const double tor1 = eny * Ft3 - enz * Ft2;

@@ -201,7 +201,11 @@ class Wall(unittest.TestCase):
                     r = wall_impact(law, l, kind, theta_deg=theta, mu=mu, limit=True)
                     mu_l = mu / math.sqrt(l) if law == "sds-fric" else mu
                     et_pred = 1.0 - mu_l * (1.0 + r["e"]) / math.tan(math.radians(theta))
-                    self.assertAlmostEqual(r["et"], et_pred, delta=0.003)
+                    # the rigid-body value ignores the short stick phase at first touch, in which
+                    # the tangential dashpot acts; it grows with the damping (e_g = 0.43 at l = 4
+                    # under sds): 0.003 of slack, 0.005 there. A missing mu/sqrt(l) is off by 0.03.
+                    tol = 0.005 if r["e"] < 0.6 else 0.003
+                    self.assertAlmostEqual(r["et"], et_pred, delta=tol)
 
 
 class Rolling(unittest.TestCase):

@@ -206,7 +206,7 @@ run {n}
         for np_ in (2, 3):
             with self.subTest(np=np_):
                 s = self.cycle_script(20000, periodic_z=True).replace(
-                    "create_box    2 domain", "create_box    2 domain\nprocessors %d 1 1" % np_)
+                    "region        domain", "processors %d 1 1\nregion        domain" % np_, 1)
                 wd, out = H.run(s, nprocs=np_)
                 b, a = state(out, "before"), state(out, "after")
                 self.assertGreater(a["nref"] + a["ncoa"], 20)
@@ -349,7 +349,8 @@ run 15000
         tr = series(os.path.join(wd, "track.txt"))
         e0 = 12 * 0.5 * 8 * MP * 25.0
         self.assertEqual(a["nref"], 12)
-        self.assertLess(max(r[1] for r in tr), 1.0001 * e0)
+        # energy comes only from the impact and the growth rule's bounded work
+        self.assertLess(max(r[1] for r in tr), e0 + work_bound(96, DP, 0.015))
         # head-on wall impact of a 1 mm grain at 5 m/s: delta = v sqrt(m/kn)*exp(..) ~ 18%
         self.assertLess(max(r[2] for r in tr) / DP, 0.25)
 

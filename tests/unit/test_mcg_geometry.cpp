@@ -1,0 +1,151 @@
+// Unit tests of physics/refine_pattern.h, pairing.h and growth.h.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "growth.h"
+#include "pairing.h"
+#include "refine_pattern.h"
+
+using namespace mcg;
+
+namespace {
+double norm(const std::array<double, 3> &a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+double dist(const std::array<double, 3> &a, const std::array<double, 3> &b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+}  // namespace
+
+TEST(Refine, CubicPatternInsideParentWithoutOverlap)
+{
+  const RefinePattern p = refine_pattern(2.0, 1.0);
+  ASSERT_EQ(p.k, 8);
+  EXPECT_DOUBLE_EQ(p.child_factor, 1.0);
+  EXPECT_NEAR(p.start_radius, 1.0 / (1.0 + std::sqrt(3.0)), 1e-15);        // a = d/(1+sqrt 3), d = R
+  EXPECT_NEAR(2.0 * p.start_radius / 1.0, std::sqrt(3.0) - 1.0, 1e-15);   // d_s = (sqrt3 - 1) d
+  std::array<double, 3> com{0, 0, 0};
+  for (int c = 0; c < 8; ++c) {
+    EXPECT_LE(norm(p.pos[c]) + p.start_radius, 1.0 + 1e-12);  // inside the parent's sphere
+    for (int d = 0; d < 3; ++d) com[d] += p.pos[c][d] / 8;
+    for (int e = c + 1; e < 8; ++e) EXPECT_GE(dist(p.pos[c], p.pos[e]), 2 * p.start_radius - 1e-12);
+  }
+  EXPECT_NEAR(norm(com), 0.0, 1e-15);  // centre of mass unchanged
+  EXPECT_LE(p.start_radius, 0.5);      // not above the child's regular radius R/2
+}
+
+TEST(Refine, HalvingLadderAndIntermediates)
+{
+  // 4 -> 8 x 2 (toward 1); the target is never undershot
+  EXPECT_EQ(refine_pattern(4.0, 1.0).k, 8);
+  EXPECT_DOUBLE_EQ(refine_pattern(4.0, 1.0).child_factor, 2.0);
+  EXPECT_EQ(refine_pattern(4.0, 4.0).k, 0);
+  EXPECT_EQ(refine_pattern(1.0, 2.0).k, 0);
+  // n = 2 and n = 4 intermediates split into target-factor children
+  const double l1 = std::cbrt(2.0), l2 = std::cbrt(4.0);
+  for (double l : {l1, l2}) {
+    const RefinePattern p = refine_pattern(l, 1.0);
+    EXPECT_EQ(p.k, (int)std::round(l * l * l));
+    EXPECT_DOUBLE_EQ(p.child_factor, 1.0);
+    std::array<double, 3> com{0, 0, 0};
+    for (int c = 0; c < p.k; ++c) {
+      EXPECT_LE(norm(p.pos[c]) + p.start_radius, 1.0 + 1e-12);
+      for (int d = 0; d < 3; ++d) com[d] += p.pos[c][d];
+      for (int e = c + 1; e < p.k; ++e) EXPECT_GE(dist(p.pos[c], p.pos[e]), 2 * p.start_radius - 1e-12);
+    }
+    EXPECT_NEAR(norm(com), 0.0, 1e-15);
+    EXPECT_LE(p.start_radius, std::cbrt(1.0 / p.k) + 1e-12);  // below the regular child radius
+  }
+  // 2^(5/3) (n = 32) toward 1: first 8 children of n = 4
+  const RefinePattern p = refine_pattern(std::cbrt(32.0), 1.0);
+  EXPECT_EQ(p.k, 8);
+  EXPECT_NEAR(p.child_factor, std::cbrt(4.0), 1e-12);
+  // 3 cannot be reached from 2 (27/8 is no power of two)
+  EXPECT_EQ(refine_pattern(3.0 * std::cbrt(2.0), 2.0).k, -1);
+  EXPECT_FALSE(reachable(2.0, 3.0));
+  EXPECT_TRUE(reachable(6.0, 3.0));
+  EXPECT_TRUE(reachable(1.0, 2.0));
+  EXPECT_NEAR(bundled_factor(1.0), std::cbrt(2.0), 1e-15);
+}
+
+TEST(Pairing, NearestAvailableOncePerPass)
+{
+  // a row 0, 1, 2.5 (spacing in units of the search radius 1.2): 0-1 pair, 2.5 waits
+  std::vector<Candidate> c = {{{0, 0, 0}, 0, 1.2, 10}, {{1, 0, 0}, 0, 1.2, 11}, {{2.5, 0, 0}, 0, 1.2, 12}};
+  auto p = pair_nearest(c);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].first, 0);
+  EXPECT_EQ(p[0].second, 1);
+  // nearest *available*: 1's nearest is 2 at 0.5, but 0 (first by id) took 1 -> 2 pairs with 3
+  c = {{{0, 0, 0}, 0, 2, 1}, {{0.9, 0, 0}, 0, 2, 2}, {{1.4, 0, 0}, 0, 2, 3}, {{3.0, 0, 0}, 0, 2, 4}};
+  p = pair_nearest(c);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0], std::make_pair(0, 1));
+  EXPECT_EQ(p[1], std::make_pair(2, 3));
+  // different keys (factor level, type) never pair
+  c = {{{0, 0, 0}, 0, 2, 1}, {{0.5, 0, 0}, 1, 2, 2}};
+  EXPECT_TRUE(pair_nearest(c).empty());
+  // a lone entity
+  c = {{{0, 0, 0}, 0, 2, 1}};
+  EXPECT_TRUE(pair_nearest(c).empty());
+}
+
+TEST(Pairing, RandomCloudEachAtMostOnceAndOrderIndependent)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  std::vector<Candidate> c;
+  for (int i = 0; i < 500; ++i) c.push_back({{u(rng), u(rng), u(rng)}, i % 3, 1.5, 1000 - i});
+  auto p = pair_nearest(c);
+  std::vector<int> seen(c.size(), 0);
+  for (auto &q : p) {
+    ++seen[q.first];
+    ++seen[q.second];
+    EXPECT_EQ(c[q.first].key, c[q.second].key);
+    const double dx = c[q.first].x[0] - c[q.second].x[0], dy = c[q.first].x[1] - c[q.second].x[1],
+                 dz = c[q.first].x[2] - c[q.second].x[2];
+    EXPECT_LE(std::sqrt(dx * dx + dy * dy + dz * dz), 1.5);
+  }
+  for (int s : seen) EXPECT_LE(s, 1);
+  // the storage order does not matter (ids fix the order)
+  std::vector<Candidate> r(c.rbegin(), c.rend());
+  auto p2 = pair_nearest(r);
+  ASSERT_EQ(p.size(), p2.size());
+
+  for (size_t k = 0; k < p.size(); ++k) {
+    EXPECT_EQ(c[p[k].first].id, r[p2[k].first].id);
+    EXPECT_EQ(c[p[k].second].id, r[p2[k].second].id);
+  }
+}
+
+TEST(Growth, ThresholdBoundsOverlapAndNeverShrinks)
+{
+  const double thr = 0.015;
+  // free space: straight to the regular radius
+  GrowthLimit free(0.7, 1.0, thr);
+  free.neighbour(10.0, 1.0, false);
+  EXPECT_DOUBLE_EQ(free.radius(), 1.0);
+  // a fixed neighbour at contact: at most threshold * current diameter of overlap
+  GrowthLimit g(0.7, 1.0, thr);
+  g.neighbour(1.7, 1.0, false);
+  EXPECT_NEAR(g.radius() + 1.0 - 1.7, thr * 2 * 0.7, 1e-12);
+  // two growing neighbours share the allowance: together within the threshold
+  GrowthLimit a(0.7, 1.0, thr), b(0.7, 1.0, thr);
+  a.neighbour(1.4, 0.7, true);
+  b.neighbour(1.4, 0.7, true);
+  EXPECT_LE(a.radius() + b.radius() - 1.4, thr * 2 * 0.7 + 1e-12);
+  // a wall at distance h
+  GrowthLimit w(0.7, 1.0, thr);
+  w.wall(0.8);
+  EXPECT_NEAR(w.radius() - 0.8, thr * 1.4, 1e-12);
+  // already overlapping more than the threshold: no growth, no shrinking
+  GrowthLimit o(0.7, 1.0, thr);
+  o.neighbour(1.5, 1.0, false);
+  EXPECT_DOUBLE_EQ(o.radius(), 0.7);
+  EXPECT_NEAR(o.max_overlap(), 0.2, 1e-12);
+  // the skin budget caps the jump
+  GrowthLimit c(0.7, 1.0, thr);
+  c.cap(0.05);
+  EXPECT_DOUBLE_EQ(c.radius(), 0.75);
+}
