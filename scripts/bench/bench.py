@@ -3,6 +3,7 @@
 
   scripts/bench/bench.py build   Debian's /usr/bin/liggghts vs the project's build (stock input)
   scripts/bench/bench.py model   stock hooke/stiffness+history+cdt vs hooke/cg (l = 1), project build
+  scripts/bench/bench.py mcg     hooke/cg vs hooke/cg + MCG growth + empty refinement/coarsening zones
   options: --reps N (default 3, interleaved), --nsteps N, --lx L, --np N
 
 Prints the 'Loop time' of the timed run of every repetition, the medians and their ratio.
@@ -21,7 +22,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 
 def loop_time(binary, model, args):
     wd = tempfile.mkdtemp(prefix="mcgbench-")
-    for f in ("in.bench", "in.model.stock", "in.model.cg"):
+    for f in ("in.bench", "in.model.stock", "in.model.cg", "in.model.mcgempty"):
         os.symlink(os.path.join(HERE, f), os.path.join(wd, f))
     cmd = [binary, "-in", "in.bench", "-echo", "none", "-var", "model", model,
            "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)]
@@ -39,7 +40,7 @@ def loop_time(binary, model, args):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["build", "model"])
+    ap.add_argument("what", choices=["build", "model", "mcg"])
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--nsteps", type=int, default=4000)
     ap.add_argument("--lx", type=float, default=0.03)
@@ -48,8 +49,10 @@ def main():
     args = ap.parse_args()
     if args.what == "build":
         cases = [("debian /usr/bin/liggghts", "/usr/bin/liggghts", "stock"), ("project build", args.bin, "stock")]
-    else:
+    elif args.what == "model":
         cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg l=1", args.bin, "cg")]
+    else:
+        cases = [("hooke/cg l=1", args.bin, "cg"), ("hooke/cg + idle MCG", args.bin, "mcgempty")]
     res = {c[0]: [] for c in cases}
     for r in range(args.reps):
         for label, binary, model in cases:

@@ -54,6 +54,8 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   growth_steps_(1),
   lost_error_(false),
   tag_floor_(0),
+  t_growth_(0.0),
+  t_run_start_(0.0),
   ngrow_global_(0),
   walls_dirty_(true),
   max_overlap_ratio_(0.0),
@@ -139,9 +141,15 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   count_.assign(max_levels_, 0.0);
   represented_.assign(max_levels_, 0.0);
 
-  // radius changes during the run: LIGGGHTS then communicates radius and mass every step and
-  // re-neighbours when displacement plus growth exceed half the skin
-  if (growth_ > 0.0) rad_mass_vary_flag = 1;
+  // radii change while entities grow: this fix sends the ghosts their radius after a growth
+  // step (one value per ghost, only while something grows) and forces a re-neighbouring when
+  // growth has used up the skin. LIGGGHTS' rad_mass_vary_flag would instead widen every
+  // forward communication of the run, idle or not.
+  if (growth_ > 0.0) {
+    comm_forward = 1;
+    force_reneighbor = 1;
+    next_reneighbor = -1;
+  }
 
   // thermo: f_ID[1..9]; f_ID[level][1..3]
   vector_flag = 1;
@@ -232,7 +240,10 @@ void FixMcgFactor::setup_pre_force(int) { collect_growers(); }
 
 void FixMcgFactor::pre_force(int)
 {
-  if (neighbor->ago == 0) collect_growers();
+  if (neighbor->ago != 0) return;
+  const double t0 = MPI_Wtime();
+  collect_growers();
+  t_growth_ += MPI_Wtime() - t0;
 }
 
 void FixMcgFactor::collect_growers()
@@ -299,7 +310,9 @@ void FixMcgFactor::collect_wall_neighbours()
 /* each shrunk entity grows, in one jump, as far as the overlap threshold and the skin allow */
 void FixMcgFactor::end_of_step()
 {
-  if (ngrow_global_ == 0 || grow_.empty()) return;
+  if (ngrow_global_ == 0) return;
+  const double t0 = MPI_Wtime();
+  int skin_used = 0;
   if (walls_dirty_) collect_wall_neighbours();
   double **const x = atom->x;
   double *const radius = atom->radius;
@@ -324,19 +337,60 @@ void FixMcgFactor::end_of_step()
     const double *h = &grow_hold_[4 * k];
     const double disp = std::sqrt((x[i][0] - h[0]) * (x[i][0] - h[0]) + (x[i][1] - h[1]) * (x[i][1] - h[1]) +
                                   (x[i][2] - h[2]) * (x[i][2] - h[2]));
-    g.cap(h[3] + half_skin - disp - r);
+    const double budget = h[3] + half_skin - disp - r;
+    g.cap(budget);
     if (growth_steps_ > 1) g.cap(r_reg / growth_steps_);
     radius[i] = g.radius();
+    // the skin left limited this jump: re-neighbour so that growth can go on
+    if (radius[i] < r_reg && radius[i] >= r + budget - 1e-15 * r_reg) skin_used = 1;
     ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
   }
   max_overlap_ratio_ = ratio;
+  // collective (ngrow_global_ is the same on all ranks): ghosts get the new radii, and the
+  // neighbour lists are rebuilt next step where growth ran into the skin
+  int any = 0;
+  MPI_Allreduce(&skin_used, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) next_reneighbor = update->ntimestep + 1;
+  comm->forward_comm_fix(this);
+  t_growth_ += MPI_Wtime() - t0;
+}
+
+int FixMcgFactor::pack_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int k = 0; k < n; ++k) buf[k] = atom->radius[list[k]];
+  return 1;  // values per atom (this LIGGGHTS' convention for forward_comm_fix)
+}
+
+void FixMcgFactor::unpack_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; ++k) atom->radius[first + k] = buf[k];
 }
 
 void FixMcgFactor::setup_pre_neighbor() { refresh(true); }
 
 /* LIGGGHTS' Modify::setup() resets the property/atom values of all atoms to their defaults
    in the first run after the property was created (after setup_pre_neighbor): assign again */
-void FixMcgFactor::setup(int) { refresh(true); }
+void FixMcgFactor::setup(int)
+{
+  refresh(true);
+  t_growth_ = 0.0;
+  t_run_start_ = MPI_Wtime();
+}
+
+void FixMcgFactor::post_run()
+{
+  if (growth_ <= 0.0) return;
+  const double total = MPI_Wtime() - t_run_start_;
+  double t = 0.0;
+  MPI_Allreduce(&t_growth_, &t, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0 && total > 0.0) {
+    char line[300];
+    snprintf(line, sizeof line, "mcg/factor %s: %.3g s in growth (%.2f%% of the run); %ld refinements, %ld coarsenings so far",
+             id, t, 100.0 * t / total, (long)nrefine_, (long)ncoarsen_);
+    if (screen) fprintf(screen, "%s\n", line);
+    if (logfile) fprintf(logfile, "%s\n", line);
+  }
+}
 void FixMcgFactor::pre_neighbor() { refresh(false); }
 
 /* ----------------------------------------------------------------------

@@ -38,6 +38,9 @@ class FixMcgFactor : public Fix {
   void setup_pre_force(int);
   void pre_force(int);
   void end_of_step();
+  void post_run();
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
   double compute_vector(int);
   void write_restart(FILE *);
   void restart(char *);
@@ -103,6 +106,7 @@ class FixMcgFactor : public Fix {
   int n_cg_models_;
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
+  double t_growth_, t_run_start_;  // wall time in growth; at the run's start
 
   class FixPropertyAtom *fix_factor_;
   std::vector<double> dp_;  // per type, index 1..ntypes

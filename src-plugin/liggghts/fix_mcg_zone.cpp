@@ -25,7 +25,7 @@ using namespace FixConst;
 
 FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0),
-  levels_checked_(-1), iarg_(3)
+  levels_checked_(-1), iarg_(3), t_zone_(0.0), t_run_start_(0.0), ndone_run_(0)
 {
   char msg[300];
   int iarg = 3;
@@ -118,10 +118,33 @@ void FixMcgZone::check_levels()
 }
 
 /* at a check step, after the positions moved: anything to do anywhere? then re-neighbour */
+void FixMcgZone::setup(int)
+{
+  t_zone_ = 0.0;
+  ndone_run_ = 0;
+  t_run_start_ = MPI_Wtime();
+}
+
+/* the cost of this zone in the run just ended, in the log */
+void FixMcgZone::post_run()
+{
+  const double total = MPI_Wtime() - t_run_start_;
+  double t = 0.0;
+  MPI_Allreduce(&t_zone_, &t, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0 && total > 0.0) {
+    char line[300];
+    snprintf(line, sizeof line, "%s %s: %ld %s in this run, %.3g s in its passes (%.2f%% of the run)",
+             style, id, (long)ndone_run_, what(), t, 100.0 * t / total);
+    if (screen) fprintf(screen, "%s\n", line);
+    if (logfile) fprintf(logfile, "%s\n", line);
+  }
+}
+
 void FixMcgZone::post_integrate()
 {
   const bigint step = update->ntimestep;
   if (step % every_) return;
+  const double t0 = MPI_Wtime();
   check_levels();
   region_->prematch();
   const int nlocal = atom->nlocal;
@@ -133,19 +156,23 @@ void FixMcgZone::post_integrate()
   int any = 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) next_reneighbor = step;
+  t_zone_ += MPI_Wtime() - t0;
 }
 
 void FixMcgZone::pre_exchange()
 {
   if (next_reneighbor != update->ntimestep) return;
   next_reneighbor = -1;
+  const double t0 = MPI_Wtime();
   LIGGGHTS_MCG::Entities e(lmp, factor_);
   const int nops = apply(e);
   e.finish();
   bigint mine = nops, all = 0;
   MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   ndone_ += all;
+  ndone_run_ += all;
   factor_->count_operations(what(), all);
+  t_zone_ += MPI_Wtime() - t0;
 }
 
 double FixMcgZone::compute_scalar() { return (double)ndone_; }

@@ -27,6 +27,8 @@ class FixMcgZone : public Fix {
   virtual void init();
   void post_integrate();
   void pre_exchange();
+  void setup(int);
+  void post_run();
   double compute_scalar();   // entities changed by this zone so far
   double max_rad(int type);  // largest radius this zone can create (neighbour set-up)
 
@@ -51,6 +53,8 @@ class FixMcgZone : public Fix {
   bigint ndone_;        // operations so far (global)
   int levels_checked_;  // version of the factor levels already checked
   int iarg_;            // first argument after 'every N' (for the subclasses' keywords)
+  double t_zone_, t_run_start_;  // wall time in this zone's passes; at the run's start
+  bigint ndone_run_;
 };
 
 }  // namespace LAMMPS_NS
