@@ -44,3 +44,7 @@ mcg_integration_test(mcg.walls test_mcg Walls)
 mcg_integration_test(mcg.fast_and_timestep test_mcg FastAndTimestep)
 mcg_integration_test(mcg.restart test_mcg Restart)
 mcg_integration_test(mcg.bad_input test_mcg BadInput)
+
+# the rectangular hopper example (the README's main example), as a smoke test
+mcg_integration_test(example.rectangular_hopper test_examples RectangularHopper)
+mcg_integration_test(mcg.inheritance test_mcg Inheritance)

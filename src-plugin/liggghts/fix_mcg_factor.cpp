@@ -54,6 +54,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   growth_steps_(1),
   lost_error_(false),
   tag_floor_(0),
+  deleted_by_outlets_(0.0),
   t_growth_(0.0),
   t_run_start_(0.0),
   ngrow_global_(0),
@@ -436,6 +437,16 @@ void FixMcgFactor::refresh(bool setup)
   MPI_Allreduce(flags, all, 3, MPI_INT, MPI_SUM, world);
   // LIGGGHTS' own lost-atom check counts every decrease as a loss, which coarsening is not;
   // atom->natoms is kept exact by the MCG fixes, so fewer atoms than that were lost
+  // outlets that delete atoms (fix massflow/mesh delete_atoms yes) report them themselves but
+  // leave atom->natoms alone: account for them first
+  double deleted = 0.0;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (strcmp(modify->fix[k]->style, "massflow/mesh") == 0 && modify->fix[k]->vector_flag)
+      deleted += modify->fix[k]->compute_vector(5);
+  if (deleted > deleted_by_outlets_) {
+    atom->natoms -= (bigint)(deleted - deleted_by_outlets_ + 0.5);
+    deleted_by_outlets_ = deleted;
+  }
   if ((bigint)all[2] < atom->natoms) {
     char msg[300];
     snprintf(msg, sizeof msg, "Fix mcg/factor: %ld entities lost (left the domain) by step %ld",

@@ -106,6 +106,7 @@ class FixMcgFactor : public Fix {
   int n_cg_models_;
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
+  double deleted_by_outlets_;  // atoms deleted by fix massflow/mesh so far
   double t_growth_, t_run_start_;  // wall time in growth; at the run's start
 
   class FixPropertyAtom *fix_factor_;

@@ -457,5 +457,41 @@ print "MCG low $(count(lowg)) $(c_fm) $(c_fa)"
         self.assertGreater(fmax_all, 1.5, "nothing was coarsened outside the refinement zone")
 
 
+class Inheritance(unittest.TestCase):
+    def test_properties_groups_and_type_are_inherited(self):
+        # a per-atom property (fix property/atom) and a group: children copy the parent's,
+        # a merged grain takes the mass-weighted mean and the union of groups
+        s = base(lx=0.03, ly=0.03, lz=0.03, boundary="p p p", gravity=False, floor=False)
+        s += "fix tr all property/atom tracer scalar yes no no 0.0\n"
+        s += single(1, 0.010, 0.010, 0.010, 0.002) + single(2, 0.020, 0.020, 0.020, 0.001) + \
+            single(3, 0.0210, 0.020, 0.020, 0.001)
+        s += """
+run 0 post no
+set atom 1 property/atom tracer 7.0
+set atom 2 property/atom tracer 2.0
+set atom 3 property/atom tracer 4.0
+group marked id 1 2
+region left block 0 0.015 INF INF INF INF units box
+region right block 0.015 0.03 INF INF INF INF units box
+fix fine all mcg/refine region left target 1 every 10
+fix coarse all mcg/coarsen region right target 2 every 10
+run 15
+compute tmin all reduce min f_tr
+compute tmax all reduce max f_tr
+variable nm equal count(marked)
+thermo_style custom step atoms c_tmin c_tmax v_nm
+run 0 post no
+print "MCG inh $(count(all)) $(c_tmin) $(c_tmax) $(count(marked)) $(count(all,left)) $(count(marked,left))"
+"""
+        wd, out = H.run(s)
+        n, tmin, tmax, nmarked, nleft, nmarked_left = H.marked(out, "inh")
+        self.assertEqual(n, 9)               # 8 children + 1 merged grain
+        self.assertEqual(nleft, 8)
+        self.assertEqual(nmarked_left, 8)    # children keep the parent's group
+        self.assertEqual(nmarked, 9)         # the merged grain: union of its partners' groups
+        self.assertAlmostEqual(tmax, 7.0)    # children copy the value
+        self.assertAlmostEqual(tmin, 3.0)    # equal masses: (2 + 4) / 2
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
