@@ -46,6 +46,8 @@ def run_one(name, var, args):
         sys.exit("run %s failed:\n%s" % (name, p.stdout.decode()[-3000:]))
     with open(os.path.join(out, "wall_s"), "w") as f:
         f.write("%.2f\n" % wall)
+    with open(os.path.join(out, "revision"), "w") as f:
+        f.write(git_revision() + "\n")
     print("%-8s %.1f s" % (name, wall), flush=True)
 
 
@@ -87,13 +89,25 @@ def collect(args):
     return rows
 
 
-def write_csv(rows, args, total_wall):
+def git_revision():
     rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, stdout=subprocess.PIPE).stdout.decode().strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                           stdout=subprocess.PIPE).stdout.decode().strip()
+    return rev + ("+uncommitted" if dirty else "")
+
+
+def write_csv(rows, args):
+    revs = set()
+    for x in rows:
+        f = os.path.join(HERE, "runs", x["name"], "revision")
+        revs.add(open(f).read().strip() if os.path.exists(f) else "unknown")
+    rev = ", ".join(sorted(revs))
+    total_wall = sum(x["wall_s"] for x in rows)
     path = os.path.join(HERE, "results.csv")
     with open(path, "w", newline="") as f:
         f.write("# command: %s\n" % " ".join(["validation/rectangular_hopper/run_ladder.py"] + sys.argv[1:]))
-        f.write("# git revision: %s; ladder wall time %.0f s; %d rank(s); size small (12 mm slab, 60 mm fill)\n"
-                % (rev, total_wall, args.np))
+        f.write("# git revision of the runs: %s; ladder wall time %.0f s (sum of the runs); %d rank(s); "
+                "size small (12 mm slab, 60 mm fill); 1 core of a 2-core machine\n" % (rev, total_wall, args.np))
         w = csv.writer(f)
         w.writerow(["variant", "rate_kg_s", "rate_stderr_kg_s", "delta", "delta_stderr", "paper_delta",
                     "window_t0_s", "window_t1_s", "primary_particles_at_opening", "mean_entities", "dt_s", "loop_time_s", "t_norm",
@@ -180,7 +194,7 @@ def main():
                 continue
             run_one(name, var, args)
     rows = collect(args)
-    write_csv(rows, args, time.time() - t0)
+    write_csv(rows, args)
     plots(rows)
 
 
