@@ -543,7 +543,6 @@ void FixMcgFactor::error_all_from_any(bool mine, const char *msg)
 void FixMcgFactor::refresh_min_mass()
 {
   const int ntypes = atom->ntypes;
-  const int nlev = levels_.size();
   std::vector<double> local((ntypes + 1) * max_levels_, 1e300), global(local.size());
   const double *const l = fix_factor_->vector_atom;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -553,7 +552,6 @@ void FixMcgFactor::refresh_min_mass()
   }
   MPI_Allreduce(local.data(), global.data(), (int)local.size(), MPI_DOUBLE, MPI_MIN, world);
   for (size_t k = 0; k < global.size(); ++k) min_mass_[k] = global[k] < 1e299 ? global[k] : 0.0;
-  (void)nlev;
 }
 
 double FixMcgFactor::min_mass(int type, int lev) const

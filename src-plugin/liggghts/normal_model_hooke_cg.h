@@ -95,9 +95,6 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { table_.refresh(); }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
-  // the scaled friction for the CG-aware tangential model (same table)
-  LIGGGHTS_MCG::ContactTable &table() { return table_; }
-
  private:
   LIGGGHTS_MCG::ContactTable table_;
   ContactModelBase *cmb_;
