@@ -2,9 +2,10 @@
 """Write the wall meshes (ASCII STL) of the hoppers of Brandt et al. (2024), from their
 dimensions (metres).
 
-  make_hopper_stl.py rectangular --width W --depth D --slot S --out DIR
+  make_hopper_stl.py rectangular --width W --depth D --slot S [--periodic-depth] --out DIR
       floor z = 0 of a box [0, W] x [0, D] with a slot |x - W/2| < S/2 across the whole
-      depth; outlet.stl: the slot's cross-section at z = -S/2 (discharge counting plane)
+      depth; outlet.stl: the slot's cross-section at z = -S/2 (discharge counting plane);
+      --periodic-depth: the meshes span exactly y in [0, D] (one period of a periodic slab)
   make_hopper_stl.py conical --diameter D --height L --cone-angle A --cone-length C
                              --orifice d --orifice-length O --out DIR
       cylinder of diameter D and height L above a cone whose wall makes the angle A
@@ -44,8 +45,9 @@ def rectangular(a):
         sys.exit("make_hopper_stl: depth must be > 0")
     xl, xr = 0.5 * (a.width - a.slot), 0.5 * (a.width + a.slot)
     m = a.margin  # the floor reaches a little beyond the side walls: no gap at the edges
-    write_stl(os.path.join(a.out, "floor.stl"), rect(-m, xl, -m, a.depth + m, 0.0) + rect(xr, a.width + m, -m, a.depth + m, 0.0), "floor")
-    write_stl(os.path.join(a.out, "outlet.stl"), rect(xl - 0.5 * a.slot, xr + 0.5 * a.slot, -m, a.depth + m, -0.5 * a.slot), "outlet")
+    my = 0.0 if a.periodic_depth else m  # periodic in y: the floor spans exactly one period
+    write_stl(os.path.join(a.out, "floor.stl"), rect(-m, xl, -my, a.depth + my, 0.0) + rect(xr, a.width + m, -my, a.depth + my, 0.0), "floor")
+    write_stl(os.path.join(a.out, "outlet.stl"), rect(xl - 0.5 * a.slot, xr + 0.5 * a.slot, -my, a.depth + my, -0.5 * a.slot), "outlet")
 
 
 def ring(r, z, n):
@@ -94,6 +96,7 @@ def main():
     r.add_argument("--depth", type=float, default=0.04)
     r.add_argument("--slot", type=float, default=0.01)
     r.add_argument("--margin", type=float, default=0.0005, help="floor overhang beyond the walls")
+    r.add_argument("--periodic-depth", action="store_true", help="the depth is one period of a periodic domain [0, D]")
     r.add_argument("--out", default=".")
     c = sub.add_parser("conical")
     c.add_argument("--diameter", type=float, default=0.04)

@@ -1,0 +1,262 @@
+"""Shared driver of the hopper validation ladders (rectangular_hopper/, conical_hopper/).
+
+A case names its example, its variants (LIGGGHTS variables), the paper's deviations and its
+zone-placement study; this module runs the variants one after the other with the same binary,
+rank count and machine (so their timings compare), then writes results.csv and the figures:
+  discharge.png  discharged mass against time (paper Fig. 7a / 9a)
+  deviation.png  delta = (rate - rate_ref) / rate_ref, ours beside the paper's (Fig. 7b / 9b)
+  cost.png       |delta| against normalised computation time, the paper's points overlaid
+  placement.png  delta against the distance of the finest zone from the orifice (orifice sizes)
+  snapshots.png  a mid-discharge snapshot of each variant coloured by CG factor (Fig. 6 / 8)
+Each run's output goes to runs/<name>/ (not committed): log, discharge.txt, snapshots, its wall
+time and the git revision it ran at.
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import hopper_discharge as HD  # noqa: E402
+
+
+class Variant:
+    def __init__(self, name, label, var, lmin, paper_delta=None, paper_tnorm=None, zone_dist=None, main=True):
+        self.name, self.label, self.var, self.lmin = name, label, var, lmin
+        self.paper_delta, self.paper_tnorm = paper_delta, paper_tnorm
+        self.zone_dist = zone_dist  # finest zone's distance from the orifice, in orifice sizes
+        self.main = main            # in the deviation/cost/snapshot figures (else: placement study only)
+
+
+class Case:
+    def __init__(self, here, example, script, variants, dt_of_lmin, size_note, title, lmax_color, ref_label,
+                 projection=("x", "z"), slice_=None):
+        self.here, self.example, self.script, self.variants = here, example, script, variants
+        self.dt_of_lmin, self.size_note, self.title = dt_of_lmin, size_note, title
+        self.lmax_color, self.ref_label, self.projection = lmax_color, ref_label, projection
+        self.slice = slice_  # (axis, half width): snapshots show only that slab of grains
+
+
+def git_revision():
+    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, stdout=subprocess.PIPE).stdout.decode().strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                           stdout=subprocess.PIPE).stdout.decode().strip()
+    return rev + ("+uncommitted" if dirty else "")
+
+
+def run_one(case, v, args):
+    out = os.path.join(case.here, "runs", v.name)
+    os.makedirs(out, exist_ok=True)
+    cmd = [args.bin, "-in", case.script, "-echo", "none", "-log", os.path.join(out, "log.liggghts"),
+           "-var", "out", out, "-var", "tend", str(args.tend), "-var", "size", "small"]
+    for k, val in v.var.items():
+        cmd += ["-var", k, val]
+    if args.np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", case.example), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT)
+    wall = time.time() - t0
+    open(os.path.join(out, "stdout.txt"), "wb").write(p.stdout)
+    if p.returncode != 0:
+        sys.exit("run %s failed:\n%s" % (v.name, p.stdout.decode()[-3000:]))
+    with open(os.path.join(out, "wall_s"), "w") as f:
+        f.write("%.2f\n" % wall)
+    with open(os.path.join(out, "revision"), "w") as f:
+        f.write(git_revision() + "\n")
+    print("%-10s %.1f s" % (v.name, wall), flush=True)
+
+
+def loop_time(log):
+    t = 0.0
+    for line in open(log):
+        if line.startswith("Loop time of"):
+            t += float(line.split()[3])
+    return t
+
+
+def represented0(log):
+    """primary particles represented at the opening (after trimming to the fill height)"""
+    for line in open(log):
+        if line.startswith("MCG opening with"):
+            return float(line.split()[3])
+    return float("nan")
+
+
+def collect(case, args):
+    rows = []
+    for v in case.variants:
+        out = os.path.join(case.here, "runs", v.name)
+        if not os.path.exists(os.path.join(out, "wall_s")):
+            print("no finished run for %s: left out" % v.name)
+            continue
+        d = HD.read(os.path.join(out, "discharge.txt"))
+        r, se, t0, t1 = HD.rate(d, args.t0, None, 5)
+        ents = [x[2] for x in d if x[0] >= t0]
+        log = os.path.join(out, "log.liggghts")
+        rows.append(dict(v=v, rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log),
+                         entities_mean=sum(ents) / len(ents), dt=case.dt_of_lmin(v.lmin), loop_s=loop_time(log),
+                         wall_s=float(open(os.path.join(out, "wall_s")).read()),
+                         revision=open(os.path.join(out, "revision")).read().strip(), data=d))
+    if not rows or rows[0]["v"] is not case.variants[0]:
+        sys.exit("the reference run (%s) is missing" % case.variants[0].name)
+    ref = rows[0]
+    for x in rows:
+        x["delta"] = (x["rate"] - ref["rate"]) / ref["rate"]
+        x["delta_se"] = 0.0 if x is ref else abs(x["rate"] / ref["rate"]) * (
+            (x["se"] / x["rate"]) ** 2 + (ref["se"] / ref["rate"]) ** 2) ** 0.5
+        x["t_norm"] = x["loop_s"] / ref["loop_s"]
+        x["n_norm"] = x["entities_mean"] / ref["entities_mean"]
+        x["dt_ratio"] = ref["dt"] / x["dt"]
+        x["cost_model"] = x["n_norm"] * x["dt_ratio"]
+    return rows
+
+
+def write_csv(case, rows, args, argv):
+    revs = sorted(set(x["revision"] for x in rows))
+    total_wall = sum(x["wall_s"] for x in rows)
+    path = os.path.join(case.here, "results.csv")
+    rel = os.path.relpath(os.path.join(case.here, "run_ladder.py"), ROOT)
+    with open(path, "w", newline="") as f:
+        f.write("# command: %s\n" % " ".join([rel] + argv))
+        f.write("# git revision of the runs: %s; ladder wall time %.0f s (sum of the runs); %d rank(s); %s; "
+                "runs one after the other on 1 core of a 2-core machine\n" % (", ".join(revs), total_wall, args.np,
+                                                                            case.size_note))
+        w = csv.writer(f)
+        w.writerow(["variant", "rate_kg_s", "rate_stderr_kg_s", "delta", "delta_stderr", "paper_delta",
+                    "zone_distance_orifice_sizes", "window_t0_s", "window_t1_s", "primary_particles_at_opening",
+                    "mean_entities", "dt_s", "loop_time_s", "wall_s", "t_norm", "paper_t_norm", "entities_norm",
+                    "dt_ratio", "t_norm_over_entities_x_dt_ratio"])
+        for x in rows:
+            v = x["v"]
+            w.writerow([v.label, "%.5g" % x["rate"], "%.2g" % x["se"], "%.4f" % x["delta"], "%.4f" % x["delta_se"],
+                        "" if v.paper_delta is None else v.paper_delta,
+                        "" if v.zone_dist is None else "%.3g" % v.zone_dist,
+                        "%.3g" % x["t0"], "%.3g" % x["t1"], "%.0f" % x["rep0"], "%.0f" % x["entities_mean"],
+                        "%.3g" % x["dt"], "%.1f" % x["loop_s"], "%.1f" % x["wall_s"], "%.4f" % x["t_norm"],
+                        "" if v.paper_tnorm is None else v.paper_tnorm, "%.4f" % x["n_norm"], "%.3g" % x["dt_ratio"],
+                        "%.3f" % (x["t_norm"] / x["cost_model"])])
+    print(open(path).read())
+
+
+def plots(case, rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    main = [x for x in rows if x["v"].main]
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for x in main:
+        ax.plot([r[0] for r in x["data"]], [1e3 * r[1] for r in x["data"]], label=x["v"].label)
+    ax.set_xlabel("time after opening [s]")
+    ax.set_ylabel("discharged mass [g]")
+    ax.set_title(case.title + ": discharge")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(case.here, "discharge.png"), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(1.2 * len(main) + 2, 4))
+    xs = range(1, len(main))
+    ax.bar([i - 0.2 for i in xs], [main[i]["delta"] for i in xs], 0.4, yerr=[main[i]["delta_se"] for i in xs],
+           label="this work (reduced case)", capsize=3)
+    ax.bar([i + 0.2 for i in xs], [main[i]["v"].paper_delta or 0.0 for i in xs], 0.4, label="Brandt et al. 2024")
+    ax.set_xticks(list(xs))
+    ax.set_xticklabels([main[i]["v"].label for i in xs], fontsize=8)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_ylabel("relative deviation of the discharge rate\nagainst " + case.ref_label)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(case.here, "deviation.png"), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for k, x in enumerate(main[1:]):
+        c = "C%d" % k
+        ax.errorbar(x["t_norm"], abs(x["delta"]), yerr=x["delta_se"], fmt="o", color=c, label=x["v"].label)
+        if x["v"].paper_tnorm is not None and x["v"].paper_delta is not None:
+            ax.plot(x["v"].paper_tnorm, abs(x["v"].paper_delta), "s", mfc="none", color=c)
+    ax.plot([], [], "ks", mfc="none", label="paper (open squares)")
+    ax.set_xscale("log")
+    ax.set_xlabel("computation time / %s computation time" % case.ref_label)
+    ax.set_ylabel("|relative deviation|")
+    ax.set_title("Accuracy against cost")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(case.here, "cost.png"), dpi=120)
+    plt.close(fig)
+
+    study = [x for x in rows if x["v"].zone_dist is not None]
+    if study:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        groups = {}
+        for x in study:
+            groups.setdefault(x["v"].label.split(" (")[0], []).append(x)
+        for g, xs_ in groups.items():
+            xs_ = sorted(xs_, key=lambda x: x["v"].zone_dist)
+            ax.errorbar([x["v"].zone_dist for x in xs_], [x["delta"] for x in xs_], yerr=[x["delta_se"] for x in xs_],
+                        fmt="o-", capsize=3, label=g)
+            for x in xs_:
+                ax.annotate("t/t_ref %.3f" % x["t_norm"], (x["v"].zone_dist, x["delta"]), fontsize=7,
+                            textcoords="offset points", xytext=(4, 4))
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set_xlabel("height of the finest refinement zone above the orifice [orifice sizes]")
+        ax.set_ylabel("relative deviation of the discharge rate")
+        ax.set_title(case.title + ": zone placement")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(case.here, "placement.png"), dpi=120)
+        plt.close(fig)
+
+    fig, axes = plt.subplots(1, len(main), figsize=(2.6 * len(main), 4.2), sharey=True)
+    sc = None
+    px, pz = case.projection
+    for ax, x in zip(axes, main):
+        d = os.path.join(case.here, "runs", x["v"].name)
+        snaps = sorted((f for f in os.listdir(d) if f.startswith("snap.")), key=lambda f: int(f.split(".")[1]))
+        if not snaps:
+            continue
+        lines = open(os.path.join(d, snaps[len(snaps) // 2])).read().splitlines()
+        k = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
+        cols = lines[k].split()[2:]
+        data = [dict(zip(cols, map(float, l.split()))) for l in lines[k + 1:]]
+        if case.slice:
+            ax_, half = case.slice
+            data = [p for p in data if abs(p[ax_]) < half]
+        sc = ax.scatter([p[px] for p in data], [p[pz] for p in data], s=[3e5 * p["radius"] ** 2 for p in data],
+                        c=[p["f_cgFactor"] for p in data], cmap="viridis", vmin=1, vmax=case.lmax_color, lw=0)
+        ax.set_title(x["v"].label, fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlabel(px + " [m]")
+    axes[0].set_ylabel(pz + " [m]")
+    if sc is not None:
+        fig.colorbar(sc, ax=list(axes), label="CG factor")
+    fig.savefig(os.path.join(case.here, "snapshots.png"), dpi=110)
+    plt.close(fig)
+
+
+def main(case, argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    ap = argparse.ArgumentParser(description=sys.modules["__main__"].__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tend", type=float, default=0.3, help="simulated discharge time [s]")
+    ap.add_argument("--t0", type=float, default=0.1, help="start of the steady window [s]")
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--only", nargs="*", help="run only these variants (the rest keep their earlier runs)")
+    ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts")))
+    args = ap.parse_args(argv)
+    known = [v.name for v in case.variants]
+    for n in args.only or []:
+        if n not in known:
+            sys.exit("unknown variant %s (known: %s)" % (n, ", ".join(known)))
+    if not args.plot_only:
+        for v in case.variants:
+            if args.only and v.name not in args.only:
+                continue
+            run_one(case, v, args)
+    rows = collect(case, args)
+    write_csv(case, rows, args, argv)
+    plots(case, rows)
