@@ -55,11 +55,19 @@ def ring(r, z, n):
 
 
 def band(r0, z0, r1, z1, n):
-    a, b = ring(r0, z0, n), ring(r1, z1, n)
+    """a conical (or cylindrical) band of n segments, cut into rings so that no triangle is
+    more than about 20 times as long as it is wide (LIGGGHTS refuses slivers)"""
+    width = 2 * math.pi * max(r0, r1) / n
+    length = math.hypot(r1 - r0, z1 - z0)
+    nz = max(1, int(math.ceil(length / (20.0 * width))))
     tris = []
-    for k in range(n):
-        k1 = (k + 1) % n
-        tris += [(a[k], a[k1], b[k1]), (a[k], b[k1], b[k])]
+    for j in range(nz):
+        f0, f1 = j / nz, (j + 1) / nz
+        a = ring(r0 + f0 * (r1 - r0), z0 + f0 * (z1 - z0), n)
+        b = ring(r0 + f1 * (r1 - r0), z0 + f1 * (z1 - z0), n)
+        for k in range(n):
+            k1 = (k + 1) % n
+            tris += [(a[k], a[k1], b[k1]), (a[k], b[k1], b[k])]
     return tris
 
 

@@ -24,8 +24,8 @@ import hopper_discharge as HD  # noqa: E402
 
 
 class Variant:
-    def __init__(self, name, label, var, lmin, paper_delta=None, paper_tnorm=None, zone_dist=None, main=True):
-        self.name, self.label, self.var, self.lmin = name, label, var, lmin
+    def __init__(self, name, label, var, lmin, lfill, paper_delta=None, paper_tnorm=None, zone_dist=None, main=True):
+        self.name, self.label, self.var, self.lmin, self.lfill = name, label, var, lmin, lfill
         self.paper_delta, self.paper_tnorm = paper_delta, paper_tnorm
         self.zone_dist = zone_dist  # finest zone's distance from the orifice, in orifice sizes
         self.main = main            # in the deviation/cost/snapshot figures (else: placement study only)
@@ -33,10 +33,11 @@ class Variant:
 
 class Case:
     def __init__(self, here, example, script, variants, dt_of_lmin, size_note, title, lmax_color, ref_label,
-                 projection=("x", "z"), slice_=None):
+                 projection=("x", "z"), slice_=None, tend=0.3, t0=0.1):
         self.here, self.example, self.script, self.variants = here, example, script, variants
         self.dt_of_lmin, self.size_note, self.title = dt_of_lmin, size_note, title
         self.lmax_color, self.ref_label, self.projection = lmax_color, ref_label, projection
+        self.tend, self.t0 = tend, t0  # default simulated discharge time and steady-window start
         self.slice = slice_  # (axis, half width): snapshots show only that slab of grains
 
 
@@ -78,11 +79,12 @@ def loop_time(log):
     return t
 
 
-def represented0(log):
-    """primary particles represented at the opening (after trimming to the fill height)"""
+def represented0(log, lfill):
+    """primary particles represented at the opening (after trimming to the fill height): the
+    atoms of the 'run 0' after the trim, all of the fill factor, times lfill^3"""
     for line in open(log):
-        if line.startswith("MCG opening with"):
-            return float(line.split()[3])
+        if line.startswith("Loop time of") and " for 0 steps with " in line:
+            return float(line.split(" for 0 steps with ")[1].split()[0]) * lfill ** 3
     return float("nan")
 
 
@@ -97,7 +99,7 @@ def collect(case, args):
         r, se, t0, t1 = HD.rate(d, args.t0, None, 5)
         ents = [x[2] for x in d if x[0] >= t0]
         log = os.path.join(out, "log.liggghts")
-        rows.append(dict(v=v, rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log),
+        rows.append(dict(v=v, rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log, v.lfill),
                          entities_mean=sum(ents) / len(ents), dt=case.dt_of_lmin(v.lmin), loop_s=loop_time(log),
                          wall_s=float(open(os.path.join(out, "wall_s")).read()),
                          revision=open(os.path.join(out, "revision")).read().strip(), data=d))
@@ -225,7 +227,11 @@ def plots(case, rows):
         if case.slice:
             ax_, half = case.slice
             data = [p for p in data if abs(p[ax_]) < half]
-        sc = ax.scatter([p[px] for p in data], [p[pz] for p in data], s=[3e5 * p["radius"] ** 2 for p in data],
+        if not data:
+            continue
+        width = max(p[px] for p in data) - min(p[px] for p in data) or 1.0
+        pts_per_m = 2.6 * 72 * 0.75 / width  # marker areas in pt^2 that match the grain sizes
+        sc = ax.scatter([p[px] for p in data], [p[pz] for p in data], s=[(1.6 * p["radius"] * pts_per_m) ** 2 for p in data],
                         c=[p["f_cgFactor"] for p in data], cmap="viridis", vmin=1, vmax=case.lmax_color, lw=0)
         ax.set_title(x["v"].label, fontsize=9)
         ax.set_aspect("equal")
@@ -241,8 +247,8 @@ def main(case, argv=None):
     argv = sys.argv[1:] if argv is None else argv
     ap = argparse.ArgumentParser(description=sys.modules["__main__"].__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tend", type=float, default=0.3, help="simulated discharge time [s]")
-    ap.add_argument("--t0", type=float, default=0.1, help="start of the steady window [s]")
+    ap.add_argument("--tend", type=float, default=case.tend, help="simulated discharge time [s]")
+    ap.add_argument("--t0", type=float, default=case.t0, help="start of the steady window [s]")
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="run only these variants (the rest keep their earlier runs)")
     ap.add_argument("--plot-only", action="store_true")

@@ -52,6 +52,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   tally_step_(-1),
   growth_(0.0),
   growth_steps_(1),
+  reneigh_gap_(10),
   lost_error_(false),
   tag_floor_(0),
   deleted_by_outlets_(0.0),
@@ -116,6 +117,15 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
         error->fix_error(FLERR, this, msg);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_reneighbor' needs a number of steps");
+      reneigh_gap_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (reneigh_gap_ < 1) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'growth_reneighbor' must be >= 1, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
     } else if (strcmp(arg[iarg], "lost") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "warn") && strcmp(arg[iarg + 1], "error")))
         error->fix_error(FLERR, this, "keyword 'lost' expects 'warn' or 'error'");
@@ -132,7 +142,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_steps, lost, max_levels)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
@@ -348,10 +358,12 @@ void FixMcgFactor::end_of_step()
   }
   max_overlap_ratio_ = ratio;
   // collective (ngrow_global_ is the same on all ranks): ghosts get the new radii, and the
-  // neighbour lists are rebuilt next step where growth ran into the skin
+  // neighbour lists are rebuilt where growth ran into the skin, but no sooner than
+  // growth_reneighbor steps after the last build: in a flowing bed some grower is always at
+  // its skin, and a build every step would cost more than the whole growth
   int any = 0;
   MPI_Allreduce(&skin_used, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any) next_reneighbor = update->ntimestep + 1;
+  if (any && neighbor->ago + 1 >= reneigh_gap_) next_reneighbor = update->ntimestep + 1;
   comm->forward_comm_fix(this);
   t_growth_ += MPI_Wtime() - t0;
 }
@@ -373,6 +385,7 @@ void FixMcgFactor::setup_pre_neighbor() { refresh(true); }
    in the first run after the property was created (after setup_pre_neighbor): assign again */
 void FixMcgFactor::setup(int)
 {
+  tally_step_ = -1;  // atoms may have been deleted or created between runs at the same step
   refresh(true);
   t_growth_ = 0.0;
   t_run_start_ = MPI_Wtime();

@@ -1,6 +1,6 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_steps N] [lost warn|error] [max_levels M]
+   fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_steps N] [growth_reneighbor N] [lost warn|error] [max_levels M]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
    fix property/atom: ghosts, exchange, restart and dumps come with it). An entity that has
@@ -93,6 +93,7 @@ class FixMcgFactor : public Fix {
   // growth (only with the 'growth' keyword)
   double growth_;                          // overlap threshold, fraction of the current diameter
   int growth_steps_;
+  int reneigh_gap_;  // fewest steps between neighbour builds forced by growth
   bool lost_error_;                        // entities lost: error (else warning)                       // at most r_reg / growth_steps of growth per step
   bigint ngrow_global_;                    // shrunk entities at the last re-neighbouring
   std::vector<int> grow_;                  // local shrunk atoms

@@ -20,15 +20,15 @@ S = 0.01  # slot width [m]: zone distances are given in slot widths
 
 def mcg(name, z1, z2, main, paper=None):
     return L.Variant(name, "MCG 4/2/1" + ("" if main else " (z2 %.2g S)" % (z2 / S)),
-                     dict(mode="mcg", l="4", z1=str(z1), z2=str(z2)), 1.0, paper_delta=paper,
+                     dict(mode="mcg", l="4", z1=str(z1), z2=str(z2)), 1.0, 4.0, paper_delta=paper,
                      paper_tnorm=None, zone_dist=z2 / S, main=main)
 
 
 VARIANTS = [
-    L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, paper_delta=0.0),
-    L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, paper_delta=-0.259),
-    L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, paper_delta=-0.594),
-    mcg("mcg421", 0.02, 0.01, True, -0.018),
+    L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0),
+    L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
+    L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
+    mcg("mcg421", 0.02, 0.01, True, -0.018),  # paper: t_norm not reported for this case
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
     mcg("mcg421_z05", 0.01, 0.005, False),

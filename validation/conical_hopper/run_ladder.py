@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Conical-hopper validation ladder (Brandt et al. 2024, sections 4.2 and 5.2), reduced size.
+
+  validation/conical_hopper/run_ladder.py [--tend 0.25] [--t0 0.08] [--np 1] [--only NAME ...] [--plot-only]
+
+Runs the reference CG l=2, CG l=4, CG l=8, MCG 8/4/2 at the paper's two zone placements,
+MCG 16/8/4, and the zone-placement study (MCG 8/4/2 with the finest zone at 1.25
+orifice sizes above the orifice: 1.25, 2.5, 3.75), one after the other with the same binary, rank count and
+machine, and writes results.csv and the figures (see validation/hopper_ladder.py) here.
+"""
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import hopper_ladder as L  # noqa: E402
+
+D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
+
+
+def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True):
+    return L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2)), l / 4.0, float(l),
+                     paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
+                     main=not label.startswith("MCG 8/4/2 (z2"))
+
+
+VARIANTS = [
+    L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=0.0, paper_tnorm=1.0),
+    L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.213, paper_tnorm=0.125),
+    L.Variant("cg8", "CG l=8", dict(mode="cg", l="8"), 8.0, 8.0, paper_delta=-0.459, paper_tnorm=0.014),
+    # the paper's placements, read as heights above the orifice entrance (see the example's README)
+    mcg("mcg842", 8, 0.03, 0.015, "MCG 8/4/2 (1)", -0.005, 0.040),
+    mcg("mcg842b", 8, 0.025, 0.01, "MCG 8/4/2 (2)", -0.005, 0.022),
+    mcg("mcg1684", 16, 0.025, 0.01, "MCG 16/8/4", -0.208, 0.004, study=False),
+    # zone-placement study: with the two above, the finest zone at 1.25, 2.5 and 3.75 orifice sizes
+    mcg("mcg842_z05", 8, 0.02, 0.005, "MCG 8/4/2 (z2 1.25 d0)"),
+]
+
+CASE = L.Case(HERE, "conical_hopper", "in.conical_hopper", VARIANTS,
+              dt_of_lmin=lambda lmin: 4e-6,  # l3 scaling: one collision time, one step for all
+              size_note="size small (cylinder 10 mm, fill 35 mm above the orifice, dt 4e-6 s)",
+              title="Conical hopper (reduced)", lmax_color=16, ref_label="CG l=2", slice_=("y", 0.0015),
+              tend=0.25, t0=0.08)
+
+if __name__ == "__main__":
+    L.main(CASE)
