@@ -47,4 +47,19 @@ mcg_integration_test(mcg.bad_input test_mcg BadInput)
 
 # the rectangular hopper example (the README's main example), as a smoke test
 mcg_integration_test(example.rectangular_hopper test_examples RectangularHopper)
+mcg_integration_test(example.conical_hopper test_examples ConicalHopper)
 mcg_integration_test(mcg.inheritance test_mcg Inheritance)
+
+# DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
+if(MCG_HAVE_CFD)
+  function(mcg_cfd_test name cls)
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m unittest -v test_cfd.${cls}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cfd)
+    set_tests_properties(${name} PROPERTIES
+                         ENVIRONMENT "MCG_DEMFOAM=$<TARGET_FILE:mcgDEMFoam>;WM_PROJECT_DIR=/usr/share/openfoam;PYTHONDONTWRITEBYTECODE=1"
+                         LABELS cfd TIMEOUT 1800)
+  endfunction()
+  mcg_cfd_test(cfd.packed_bed PackedBed)
+  mcg_cfd_test(cfd.bad_input BadInput)
+endif()

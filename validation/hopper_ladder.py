@@ -195,7 +195,7 @@ def plots(case, rows):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         groups = {}
         for x in study:
-            groups.setdefault(x["v"].label.split(" (")[0], []).append(x)
+            groups.setdefault(getattr(x["v"], "group", None) or x["v"].label.split(" (")[0], []).append(x)
         for g, xs_ in groups.items():
             xs_ = sorted(xs_, key=lambda x: x["v"].zone_dist)
             ax.errorbar([x["v"].zone_dist for x in xs_], [x["delta"] for x in xs_], yerr=[x["delta_se"] for x in xs_],

@@ -1,5 +1,6 @@
 """The examples as smoke tests: the rectangular hopper discharges and refines at its small
 size, and its parameter check refuses bad variants before anything runs."""
+import math
 import os
 import subprocess
 import sys
@@ -9,17 +10,23 @@ import unittest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mcg_harness as H  # noqa: E402
 
-EX = os.path.join(H.ROOT, "examples", "rectangular_hopper")
-
-
-def hopper(*var, timeout=900):
-    out = tempfile.mkdtemp(prefix="mcghopper-")
-    cmd = ["stdbuf", "-o0", H.binary(), "-in", "in.rectangular_hopper", "-echo", "none", "-log", os.path.join(out, "log"),
+def run_example(name, var, timeout):
+    out = tempfile.mkdtemp(prefix="mcg%s-" % name.split("_")[0])
+    cmd = ["stdbuf", "-o0", H.binary(), "-in", "in." + name, "-echo", "none", "-log", os.path.join(out, "log"),
            "-var", "out", out]
     for k, v in zip(var[::2], var[1::2]):
         cmd += ["-var", k, v]
-    p = subprocess.run(cmd, cwd=EX, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
+    p = subprocess.run(cmd, cwd=os.path.join(H.ROOT, "examples", name), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=timeout)
     return out, p.stdout.decode(errors="replace")
+
+
+def hopper(*var, timeout=900):
+    return run_example("rectangular_hopper", var, timeout)
+
+
+def conical(*var, timeout=900):
+    return run_example("conical_hopper", var, timeout)
 
 
 class RectangularHopper(unittest.TestCase):
@@ -41,6 +48,48 @@ class RectangularHopper(unittest.TestCase):
                 self.assertIn(msg, text)
                 self.assertNotIn("Setting up run", text)
         _, text = hopper("mode", "cg", "l", "6", "tend", "0.001", timeout=600)
+        self.assertIn("expect choking", text)
+
+
+class ConicalHopper(unittest.TestCase):
+    def test_mcg_refines_before_the_orifice(self):
+        """a short MCG 8/4/2 discharge: grains reach the orifice only at the finest level,
+        and the counted mass equals the mass that left the hopper"""
+        out, text = conical("mode", "mcg", "tfill", "0.12", "tend", "0.03")
+        self.assertNotIn("ERROR", text)
+        self.assertNotIn("entities lost", text)
+        rows = H.read_table(os.path.join(out, "discharge.txt"))
+        self.assertGreater(rows[-1][1], 1e-5, "nothing discharged")
+        self.assertGreater(rows[-1][3], 100, "nothing refined")
+        # the last snapshot: everything in the orifice tube (z < 0.01 m) is at l = 2
+        snaps = sorted((f for f in os.listdir(out) if f.startswith("snap.")), key=lambda f: int(f.split(".")[1]))
+        lines = open(os.path.join(out, snaps[-1])).read().splitlines()
+        k = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
+        cols = lines[k].split()[2:]
+        atoms = [dict(zip(cols, map(float, l.split()))) for l in lines[k + 1:]]
+        tube = [a for a in atoms if a["z"] < 0.01]
+        self.assertGreater(len(tube), 10)
+        self.assertEqual(set(a["f_cgFactor"] for a in tube), {2.0})
+        # mass balance: the mass at the opening = the mass left (every entity has its full
+        # mass l^3 m_p, shrunk or not) + the mass counted through the outlet
+        mp = 2500 * math.pi / 6 * 160e-6 ** 3
+        m0 = [float(l.split()[3]) for l in text.splitlines() if l.startswith("MCG opening with")]
+        self.assertEqual(len(m0), 1)
+        m_left = sum(a["f_cgFactor"] ** 3 for a in atoms) * mp
+        self.assertAlmostEqual(rows[-1][0], 0.03, places=6)
+        self.assertLess(abs(m0[0] * mp - m_left - rows[-1][1]), 1e-9 * m0[0] * mp)
+
+    def test_parameter_check(self):
+        for var, msg in [(("mode", "nocg"), "mode.nocg.in"),
+                         (("mode", "cg", "l", "32"), "do not pass"),
+                         (("mode", "mcg", "z1", "0.01", "z2", "0.02"), "z2 < z1"),
+                         (("mode", "mcg", "z1", "0.04"), "not below the fill height"),
+                         (("mode", "mcg", "l", "64"), "less than three grains")]:
+            with self.subTest(var=var):
+                _, text = conical(*var, timeout=60)
+                self.assertIn(msg, text)
+                self.assertNotIn("Setting up run", text)
+        _, text = conical("mode", "cg", "l", "8", "tfill", "0.0001", "tend", "0.0001", timeout=300)
         self.assertIn("expect choking", text)
 
 

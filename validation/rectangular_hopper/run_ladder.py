@@ -3,10 +3,11 @@
 
   validation/rectangular_hopper/run_ladder.py [--tend 0.3] [--np 1] [--only NAME ...] [--plot-only]
 
-Runs no CG, CG l=2, CG l=4 and MCG 4/2/1 (zones at the paper's 0.02 / 0.01 m), then the
-zone-placement study (MCG 4/2/1 with the zones moved toward the slot and away from it), one
-after the other with the same binary, rank count and machine, and writes results.csv and the
-figures (see validation/hopper_ladder.py) here.
+Runs no CG, CG l=2, CG l=4 and MCG 4/2/1 (zones at the paper's 0.02 / 0.01 m) with the
+paper's growth threshold (1.5 %) and with 0.1 %, then the zone-placement study (MCG 4/2/1,
+threshold 0.1 %, the zones moved toward the slot and away from it), one after the other with
+the same binary, rank count and machine, and writes results.csv and the figures (see
+validation/hopper_ladder.py) here.
 """
 import os
 import sys
@@ -18,17 +19,22 @@ import hopper_ladder as L  # noqa: E402
 S = 0.01  # slot width [m]: zone distances are given in slot widths
 
 
-def mcg(name, z1, z2, main, paper=None):
-    return L.Variant(name, "MCG 4/2/1" + ("" if main else " (z2 %.2g S)" % (z2 / S)),
-                     dict(mode="mcg", l="4", z1=str(z1), z2=str(z2)), 1.0, 4.0, paper_delta=paper,
-                     paper_tnorm=None, zone_dist=z2 / S, main=main)
+def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None):
+    v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
+                  dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr), 1.0, 4.0, paper_delta=paper,
+                  paper_tnorm=None, zone_dist=z2 / S if thr == "0.001" else None, main=main)
+    v.group = "MCG 4/2/1, threshold 0.1 %"
+    return v
 
 
 VARIANTS = [
     L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
-    mcg("mcg421", 0.02, 0.01, True, -0.018),  # paper: t_norm not reported for this case
+    # the paper's growth threshold (1.5 % of the diameter) and ours (0.1 %): see validation/README.md
+    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 thr 1.5%", paper=-0.018),
+    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 thr 0.1%", paper=-0.018),
+    # zone-placement study (threshold 0.1 %)
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
     mcg("mcg421_z05", 0.01, 0.005, False),

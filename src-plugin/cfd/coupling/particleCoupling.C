@@ -1,0 +1,297 @@
+/* liggghts-mcg: the CFD side of the in-process DEM-CFD coupling. GPL-2.0-or-later. */
+#include "particleCoupling.H"
+#include "clockTime.H"
+#include "voidfraction.h"
+
+#include <mpi.h>
+
+namespace Foam
+{
+namespace mcg
+{
+
+namespace
+{
+double wallTime() { return MPI_Wtime(); }
+}
+
+
+particleCoupling::particleCoupling(const fvMesh& mesh, int, char**)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties", mesh.time().constant(), mesh,
+            IOobject::MUST_READ_IF_MODIFIED, IOobject::NO_WRITE
+        )
+    ),
+    search_(mesh, polyMesh::FACE_PLANES),
+    drag_(dragModel::New(dict_)),
+    voidFraction_(voidFractionModel::New(dict_, mesh, search_)),
+    dragForce_(false),
+    pressureForce_(false),
+    implicit_(true),
+    alphaMin_(dict_.getOrDefault<scalar>("alphaMin", 0.3)),
+    nDem_(0),
+    nOutside_(0),
+    nClipped_(0),
+    particleDrag_(Zero),
+    fluidSource_(Zero),
+    solidVolume_(0),
+    particleVolume_(0),
+    tDem_(0), tCfd_(0), tCouple_(0),
+    nCouplings_(0)
+{
+    const wordList forces(dict_.get<wordList>("forceModels"));
+    forAll(forces, k)
+    {
+        if (forces[k] == "drag") dragForce_ = true;
+        else if (forces[k] == "pressureGradient") pressureForce_ = true;
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "unknown force model '" << forces[k]
+                << "' in forceModels (known: drag pressureGradient)" << exit(FatalIOError);
+        }
+    }
+    const word mode(dict_.getOrDefault<word>("momentumCoupling", "semiImplicit"));
+    if (mode == "explicit") implicit_ = false;
+    else if (mode != "semiImplicit")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "momentumCoupling '" << mode << "' unknown (known: semiImplicit explicit)"
+            << exit(FatalIOError);
+    }
+    if (alphaMin_ <= 0 || alphaMin_ >= 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "alphaMin must lie in (0, 1), got " << alphaMin_ << exit(FatalIOError);
+    }
+
+    const fileName script(dict_.get<fileName>("liggghtsScript"));
+    const fileName scriptPath(mesh.time().path()/".."/script);
+    const fileName casePath(mesh.time().rootPath()/mesh.time().globalCaseName()/script);
+    if (!isFile(casePath))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "liggghtsScript " << casePath << " not found" << exit(FatalIOError);
+    }
+    std::vector<std::string> args;
+    const wordList extra(dict_.getOrDefault<wordList>("liggghtsArguments", wordList()));
+    forAll(extra, k) args.push_back(extra[k]);
+    bool haveLog = false;
+    for (const std::string& a : args) haveLog = haveLog || a == "-log";
+    if (!haveLog)
+    {
+        args.push_back("-log");
+        args.push_back(mesh.time().rootPath()/mesh.time().globalCaseName()/"log.liggghts");
+    }
+    Info<< "mcg coupling: starting LIGGGHTS with " << casePath << endl;
+    const double t0 = wallTime();
+    dem_.reset(new ::mcg::cfd::LiggghtsBridge(MPI_COMM_WORLD, casePath, args));
+    tDem_ += wallTime() - t0;
+
+    // the CFD step must be a whole number of DEM steps
+    const scalar dtDem = dem_->timestep();
+    const scalar ratio = mesh.time().deltaTValue()/dtDem;
+    nDem_ = label(std::round(ratio));
+    if (nDem_ < 1 || mag(ratio - nDem_) > 1e-6*ratio)
+    {
+        FatalErrorInFunction
+            << "the CFD time step " << mesh.time().deltaTValue()
+            << " (controlDict deltaT) is not a multiple of the DEM time step " << dtDem
+            << " (ratio " << ratio << ")" << exit(FatalError);
+    }
+    Info<< "mcg coupling: " << nDem_ << " DEM steps of " << dtDem << " s per CFD step; "
+        << dem_->natoms() << " particles" << endl;
+}
+
+
+particleCoupling::~particleCoupling()
+{
+    dem_.reset();
+}
+
+
+void particleCoupling::evolve
+(
+    volScalarField& alpha, volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl,
+    const volVectorField& U, const volScalarField& p, scalar rho, scalar nu
+)
+{
+    const bool first = nCouplings_ == 0;
+    if (!first)
+    {
+        const double t0 = wallTime();
+        dem_->run(nDem_);
+        tDem_ += wallTime() - t0;
+    }
+    const double t0 = wallTime();
+    ++nCouplings_;
+
+    dem_->gather(P_);
+    const label n = P_.size();
+    int nproc = 1, me = 0;
+    MPI_Comm_size(MPI_COMM_WORLD, &nproc);
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+
+    // locate: each walk starts from the particle's previous cell on this rank
+    labelList cell(n, -1);
+    std::vector<int> owner(n, nproc), ownerAll(n, nproc);
+    const boundBox& bb = mesh_.bounds();
+    for (label k = 0; k < n; ++k)
+    {
+        const point x(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
+        if (!bb.contains(x)) continue;
+        auto it = seed_.find(P_.tag[k]);
+        const label seed = it == seed_.end() ? -1 : it->second;
+        label c = -1;
+        if (seed >= 0 && seed < mesh_.nCells() && mesh_.pointInCell(x, seed, polyMesh::FACE_PLANES))
+            c = seed;
+        else
+            c = search_.findCell(x, seed, true);
+        if (c >= 0)
+        {
+            cell[k] = c;
+            owner[k] = me;
+            seed_[P_.tag[k]] = c;
+        }
+    }
+    MPI_Allreduce(owner.data(), ownerAll.data(), n, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    label outside = 0;
+    label firstOut = -1;
+    for (label k = 0; k < n; ++k)
+    {
+        if (ownerAll[k] == nproc)
+        {
+            if (firstOut < 0) firstOut = k;
+            ++outside;
+        }
+        if (ownerAll[k] != me) cell[k] = -1;   // one rank owns a particle on a processor face
+    }
+    if (first && outside > 0)
+    {
+        FatalErrorInFunction
+            << outside << " of " << n << " particles lie outside the CFD mesh at the start"
+            << " (first: tag " << P_.tag[firstOut] << " at (" << P_.x[3*firstOut] << " "
+            << P_.x[3*firstOut + 1] << " " << P_.x[3*firstOut + 2] << ")): the DEM and CFD"
+            << " domains must agree" << exit(FatalError);
+    }
+    if (outside != nOutside_)
+    {
+        Info<< "mcg coupling: " << outside << " particle(s) outside the CFD mesh: no fluid"
+            << " force on them and no share in the void fraction" << endl;
+        nOutside_ = outside;
+    }
+
+    // void fraction from the actual diameters
+    scalarField Vs(mesh_.nCells(), 0.0);
+    DynamicList<label> cs;
+    DynamicList<scalar> vs;
+    scalar pv = 0;
+    for (label k = 0; k < n; ++k)
+    {
+        if (ownerAll[k] == nproc) continue;
+        if (ownerAll[k] == me) pv += ::mcg::voidfraction::sphere_volume(P_.d[k]);
+        cs.clear();
+        vs.clear();
+        const point x(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
+        voidFraction_->share(x, P_.d[k], cell[k], cs, vs);
+        forAll(cs, q) Vs[cs[q]] += vs[q];
+    }
+    const scalarField& V = mesh_.V();
+    label clipped = 0;
+    scalar sv = 0;
+    forAll(Vs, c)
+    {
+        sv += Vs[c];
+        scalar a = 1.0 - Vs[c]/V[c];
+        if (a < alphaMin_)
+        {
+            a = alphaMin_;
+            ++clipped;
+        }
+        alpha[c] = a;
+    }
+    alpha.correctBoundaryConditions();
+    reduce(clipped, sumOp<label>());
+    solidVolume_ = returnReduce(sv, sumOp<scalar>());
+    particleVolume_ = returnReduce(pv, sumOp<scalar>());
+    if (clipped != nClipped_)
+    {
+        Info<< "mcg coupling: void fraction clipped to alphaMin " << alphaMin_ << " in "
+            << clipped << " cell(s)" << endl;
+        nClipped_ = clipped;
+    }
+
+    // forces on the particles and the fluid's momentum source
+    const volVectorField gradp(fvc::grad(p));
+    const scalar mu = rho*nu;
+    force_.assign(3*size_t(n), 0.0);
+    Ksl.primitiveFieldRef() = 0;
+    Us.primitiveFieldRef() = Zero;
+    fExpl.primitiveFieldRef() = Zero;
+    vector sumDrag(Zero);
+    for (label k = 0; k < n; ++k)
+    {
+        const label c = cell[k];
+        if (c < 0) continue;
+        const vector v(P_.v[3*k], P_.v[3*k + 1], P_.v[3*k + 2]);
+        vector F(Zero);
+        if (dragForce_)
+        {
+            const vector ur(U[c] - v);
+            const scalar K = drag_->K(P_.vol[k], P_.dp[k], alpha[c], rho, mu, mag(ur));
+            const vector Fd(K*ur);
+            F += Fd;
+            sumDrag += Fd;
+            if (implicit_)
+            {
+                Ksl[c] += K/(rho*V[c]);
+                Us[c] += K*v/(rho*V[c]);
+            }
+            else
+            {
+                fExpl[c] -= Fd/(rho*V[c]);
+            }
+        }
+        if (pressureForce_) F -= P_.vol[k]*rho*gradp[c];
+        for (int d = 0; d < 3; ++d) force_[3*k + d] = F[d];
+    }
+    forAll(Ksl, c)
+    {
+        if (Ksl[c] > 0) Us[c] /= Ksl[c];
+    }
+    Ksl.correctBoundaryConditions();
+    Us.correctBoundaryConditions();
+    fExpl.correctBoundaryConditions();
+    MPI_Allreduce(MPI_IN_PLACE, force_.data(), 3*n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    dem_->set_forces(force_);
+
+    particleDrag_ = returnReduce(sumDrag, sumOp<vector>());
+    vector src(Zero);
+    forAll(V, c)
+    {
+        src += implicit_ ? vector(-Ksl[c]*(U[c] - Us[c])*rho*V[c]) : vector(fExpl[c]*rho*V[c]);
+    }
+    fluidSource_ = returnReduce(src, sumOp<vector>());
+    tCouple_ += wallTime() - t0;
+}
+
+
+void particleCoupling::report(bool final) const
+{
+    const scalar total = tDem_ + tCfd_ + tCouple_;
+    if (total <= 0) return;
+    Info<< "mcg coupling" << (final ? " (run)" : "") << ": time shares DEM "
+        << 100*tDem_/total << "%, CFD " << 100*tCfd_/total << "%, coupling "
+        << 100*tCouple_/total << "% of " << total << " s; " << nCouplings_
+        << " couplings; particle drag " << particleDrag_ << " N, fluid source "
+        << fluidSource_ << " N; solid volume " << solidVolume_ << " of "
+        << particleVolume_ << " m^3" << endl;
+}
+
+} // namespace mcg
+} // namespace Foam

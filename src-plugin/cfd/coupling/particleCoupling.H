@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+  liggghts-mcg: the CFD side of the in-process DEM-CFD coupling. GPL-2.0-or-later.
+
+  Reads constant/couplingProperties:
+      liggghtsScript      in.liggghts;       // the DEM input (relative to the case)
+      liggghtsArguments   (-var size small); // optional command-line arguments
+      dragModel           gidaspow;          // run-time selectable
+      voidFractionModel   porousCube;        // centre | divided | porousCube
+      forceModels         (drag pressureGradient);
+      momentumCoupling    semiImplicit;      // or explicit
+      alphaMin            0.3;               // floor of the void fraction
+
+  Each CFD step: the DEM runs deltaT / dt_DEM steps (an integer, checked) with the fluid
+  forces of the last coupling held; then the particles are gathered, located (each walk
+  starts from the particle's previous cell), the void fraction is built from their actual
+  diameters, and the forces on them (drag with volume-based CG scaling, pressure gradient)
+  and the momentum source of the fluid are computed from the current fluid state.
+\*---------------------------------------------------------------------------*/
+#ifndef mcgParticleCoupling_H
+#define mcgParticleCoupling_H
+
+#include "fvCFD.H"
+#include "meshSearch.H"
+#include "dragModel.H"
+#include "voidFractionModel.H"
+#include "liggghts_bridge.h"
+
+#include <memory>
+#include <unordered_map>
+
+namespace Foam
+{
+namespace mcg
+{
+
+class particleCoupling
+{
+    const fvMesh& mesh_;
+    IOdictionary dict_;
+    meshSearch search_;
+    autoPtr<dragModel> drag_;
+    autoPtr<voidFractionModel> voidFraction_;
+    bool dragForce_;
+    bool pressureForce_;
+    bool implicit_;
+    scalar alphaMin_;
+    label nDem_;
+    std::unique_ptr<::mcg::cfd::LiggghtsBridge> dem_;
+    ::mcg::cfd::ParticleSet P_;
+    std::unordered_map<long, label> seed_;
+    std::vector<double> force_;
+    label nOutside_;
+    label nClipped_;
+    vector particleDrag_;   // total drag on the particles at the last coupling [N]
+    vector fluidSource_;    // total momentum source of the fluid at the last coupling [N]
+    scalar solidVolume_;    // sum over cells of (1 - eps) V at the last coupling
+    scalar particleVolume_; // sum of the located particles' actual volumes
+    scalar tDem_, tCfd_, tCouple_;
+    label nCouplings_;
+
+public:
+    particleCoupling(const fvMesh& mesh, int argc, char** argv);
+    ~particleCoupling();
+
+    label demStepsPerCfdStep() const { return nDem_; }
+    bool implicit() const { return implicit_; }
+
+    //- DEM steps, then the coupling: sets alpha (void fraction), Ksl and Us (implicit part of
+    //  the exchange: source -Ksl (U - Us), kinematic) or fExpl (explicit source, kinematic)
+    void evolve
+    (
+        volScalarField& alpha, volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl,
+        const volVectorField& U, const volScalarField& p, scalar rho, scalar nu
+    );
+
+    void addCfdTime(scalar t) { tCfd_ += t; }
+    void report(bool final) const;
+    const vector& particleDrag() const { return particleDrag_; }
+    const vector& fluidSource() const { return fluidSource_; }
+    scalar solidVolume() const { return solidVolume_; }
+    scalar particleVolume() const { return particleVolume_; }
+};
+
+} // namespace mcg
+} // namespace Foam
+
+#endif

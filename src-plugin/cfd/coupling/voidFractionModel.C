@@ -1,0 +1,166 @@
+/* liggghts-mcg: void-fraction models. GPL-2.0-or-later. */
+#include "voidFractionModel.H"
+#include "addToRunTimeSelectionTable.H"
+#include "voidfraction.h"
+
+namespace Foam
+{
+namespace mcg
+{
+
+defineTypeNameAndDebug(voidFractionModel, 0);
+defineRunTimeSelectionTable(voidFractionModel, dictionary);
+defineTypeNameAndDebug(centreVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, centreVoidFraction, dictionary);
+defineTypeNameAndDebug(dividedVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, dividedVoidFraction, dictionary);
+defineTypeNameAndDebug(porousCubeVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, porousCubeVoidFraction, dictionary);
+
+
+autoPtr<voidFractionModel> voidFractionModel::New
+(
+    const dictionary& dict, const fvMesh& mesh, const meshSearch& search
+)
+{
+    const word modelType(dict.get<word>("voidFractionModel"));
+    Info<< "mcg coupling: void fraction model " << modelType << endl;
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict, "voidFractionModel", modelType, *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+    return autoPtr<voidFractionModel>(cstrIter()(dict, mesh, search));
+}
+
+
+label voidFractionModel::locate(const point& p, label seed) const
+{
+    if (seed >= 0 && mesh_.pointInCell(p, seed, polyMesh::FACE_PLANES)) return seed;
+    if (!mesh_.bounds().contains(p)) return -1;
+    return search_.findCell(p, seed, true);
+}
+
+
+void centreVoidFraction::share
+(
+    const point&, scalar d, label centreCell,
+    DynamicList<label>& cells, DynamicList<scalar>& vols
+) const
+{
+    if (centreCell < 0) return;
+    cells.append(centreCell);
+    vols.append(::mcg::voidfraction::sphere_volume(d));
+}
+
+
+dividedVoidFraction::dividedVoidFraction
+(
+    const dictionary& dict, const fvMesh& mesh, const meshSearch& search
+)
+: voidFractionModel(dict, mesh, search)
+{
+    const std::vector<std::array<double, 3>> o = ::mcg::voidfraction::divided_offsets(14);
+    offsets_.setSize(o.size());
+    forAll(offsets_, k) offsets_[k] = vector(o[k][0], o[k][1], o[k][2]);
+}
+
+
+void dividedVoidFraction::share
+(
+    const point& c, scalar d, label centreCell,
+    DynamicList<label>& cells, DynamicList<scalar>& vols
+) const
+{
+    const scalar part = ::mcg::voidfraction::sphere_volume(d)/offsets_.size();
+    const scalar r = 0.5*d;
+    // a particle whose centre is on another rank may still reach into this one
+    if (centreCell < 0 && !mesh_.bounds().overlaps(c, sqr(r))) return;
+    forAll(offsets_, k)
+    {
+        const label celli = locate(c + r*offsets_[k], centreCell);
+        if (celli >= 0)
+        {
+            cells.append(celli);
+            vols.append(part);
+        }
+    }
+}
+
+
+porousCubeVoidFraction::porousCubeVoidFraction
+(
+    const dictionary& dict, const fvMesh& mesh, const meshSearch& search
+)
+: voidFractionModel(dict, mesh, search),
+  minCellEdge_(GREAT),
+  cellBb_(mesh.nCells())
+{
+    // axis-aligned hexahedra: 6 faces, and a cell volume equal to its bounding box's
+    const pointField& pts = mesh.points();
+    forAll(mesh.cells(), celli)
+    {
+        const boundBox bb(pts, mesh.cellPoints()[celli], false);
+        cellBb_[celli] = bb;
+        const vector s = bb.span();
+        if
+        (
+            mesh.cells()[celli].size() != 6
+         || mag(s.x()*s.y()*s.z() - mesh.V()[celli]) > 1e-9*mesh.V()[celli]
+        )
+        {
+            FatalErrorInFunction
+                << "voidFractionModel porousCube needs an axis-aligned hexahedral mesh; cell "
+                << celli << " at " << mesh.C()[celli] << " is not one (use 'divided')"
+                << exit(FatalError);
+        }
+        minCellEdge_ = min(minCellEdge_, cmptMin(s));
+    }
+    reduce(minCellEdge_, minOp<scalar>());
+}
+
+
+void porousCubeVoidFraction::share
+(
+    const point& c, scalar d, label centreCell,
+    DynamicList<label>& cells, DynamicList<scalar>& vols
+) const
+{
+    const scalar a = ::mcg::voidfraction::cube_edge(d);
+    if (a > minCellEdge_)
+    {
+        FatalErrorInFunction
+            << "voidFractionModel porousCube: a particle of diameter " << d
+            << " (cube edge " << a << ") is larger than the smallest cell edge "
+            << minCellEdge_ << exit(FatalError);
+    }
+    if (centreCell < 0 && !mesh_.bounds().overlaps(c, sqr(a)))
+    {
+        return;
+    }
+    const double cc[3] = {c.x(), c.y(), c.z()};
+    const std::array<std::array<double, 3>, 8> corners = ::mcg::voidfraction::cube_corners(cc, a);
+    label found[8];
+    label n = 0;
+    for (int k = 0; k < 8; ++k)
+    {
+        const label celli =
+            locate(point(corners[k][0], corners[k][1], corners[k][2]), centreCell);
+        if (celli < 0) continue;
+        bool seen = false;
+        for (label q = 0; q < n; ++q) seen = seen || found[q] == celli;
+        if (seen) continue;
+        found[n++] = celli;
+        const boundBox& bb = cellBb_[celli];
+        const double lo[3] = {bb.min().x(), bb.min().y(), bb.min().z()};
+        const double hi[3] = {bb.max().x(), bb.max().y(), bb.max().z()};
+        cells.append(celli);
+        vols.append(::mcg::voidfraction::cube_in_box(cc, a, lo, hi));
+    }
+}
+
+} // namespace mcg
+} // namespace Foam

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  liggghts-mcg: void-fraction models of the DEM-CFD coupling (run-time selectable).
+  GPL-2.0-or-later (as OpenFOAM and LIGGGHTS).
+
+  couplingProperties:
+      voidFractionModel  porousCube;   // centre | divided | porousCube
+
+  Each model shares a particle's volume, computed from its actual (possibly shrunk)
+  diameter, among cells: weights that sum to one (physics/voidfraction.h).
+  porousCube (the paper's) needs an axis-aligned hexahedral mesh and cells larger than the
+  equal-volume cube; both are checked.
+\*---------------------------------------------------------------------------*/
+#ifndef mcgVoidFractionModel_H
+#define mcgVoidFractionModel_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "meshSearch.H"
+#include "DynamicList.H"
+#include "runTimeSelectionTables.H"
+
+namespace Foam
+{
+namespace mcg
+{
+
+class voidFractionModel
+{
+protected:
+    const fvMesh& mesh_;
+    const meshSearch& search_;
+
+    //- cell holding p, walking from seed (-1: tree search); -1 outside this rank's mesh
+    label locate(const point& p, label seed) const;
+
+public:
+    TypeName("voidFractionModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr, voidFractionModel, dictionary,
+        (const dictionary& dict, const fvMesh& mesh, const meshSearch& search),
+        (dict, mesh, search)
+    );
+
+    voidFractionModel(const dictionary&, const fvMesh& mesh, const meshSearch& search)
+    : mesh_(mesh), search_(search)
+    {}
+
+    static autoPtr<voidFractionModel> New
+    (
+        const dictionary& dict, const fvMesh& mesh, const meshSearch& search
+    );
+
+    virtual ~voidFractionModel() = default;
+
+    //- append (cell, volume) pairs of the particle at c with diameter d whose centre lies in
+    //  cell 'centreCell' of this rank (-1: not on this rank). Volumes of parts outside this
+    //  rank's cells are left to the rank that holds them (they look the particle up too).
+    virtual void share
+    (
+        const point& c, scalar d, label centreCell,
+        DynamicList<label>& cells, DynamicList<scalar>& vols
+    ) const = 0;
+};
+
+
+class centreVoidFraction : public voidFractionModel
+{
+public:
+    TypeName("centre");
+    centreVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search)
+    : voidFractionModel(dict, mesh, search) {}
+    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
+};
+
+
+class dividedVoidFraction : public voidFractionModel
+{
+    List<vector> offsets_;
+public:
+    TypeName("divided");
+    dividedVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search);
+    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
+};
+
+
+class porousCubeVoidFraction : public voidFractionModel
+{
+    scalar minCellEdge_;
+    List<boundBox> cellBb_;
+public:
+    TypeName("porousCube");
+    porousCubeVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search);
+    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
+};
+
+} // namespace mcg
+} // namespace Foam
+
+#endif

@@ -1,0 +1,114 @@
+"""Verification tests of the DEM-CFD coupling (mcgDEMFoam with LIGGGHTS in-process).
+
+Each test runs a small OpenFOAM case from tests/cfd/cases and asserts physics against a
+closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
+  PackedBed         pressure drop through a fixed bed against Ergun, at two velocities;
+                    void-fraction conservation; momentum balance particles <-> fluid
+  BadInput          missing dictionary, a CFD step that is not a multiple of the DEM step,
+                    particles outside the mesh at the start
+"""
+import math
+import os
+import re
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cfd_harness as C  # noqa: E402
+
+RHO, NU = 1.2, 1.5e-5
+MU = RHO * NU
+
+
+def ergun_gradient(eps, d, U):
+    s = 1.0 - eps
+    return 150 * s * s * MU * U / (eps ** 3 * d * d) + 1.75 * s * RHO * U * U / (eps ** 3 * d)
+
+
+def layer_mean(values, nx, ny, k):
+    n = nx * ny
+    return sum(values[k * n:(k + 1) * n]) / n
+
+
+class PackedBed(unittest.TestCase):
+    """1 mm spheres on a simple cubic lattice (eps = 1 - pi/6 in every bed cell), 4 mm cells,
+    air at superficial velocity U from below, laminar; steady after 0.4 s"""
+
+    def run_bed(self, U, coupling="semiImplicit", vf="porousCube"):
+        wd = C.prepare("packed_bed", {
+            "0/U": [(r"uniform \(0 0 0\.1\)", "uniform (0 0 %g)" % U)],
+            "constant/couplingProperties": [(r"momentumCoupling\s+\w+;", "momentumCoupling %s;" % coupling),
+                                            (r"voidFractionModel\s+\w+;", "voidFractionModel %s;" % vf)]})
+        out = C.run(wd)
+        t = C.last_time(wd)
+        p = C.read_internal_field(os.path.join(wd, t, "p"))
+        a = C.read_internal_field(os.path.join(wd, t, "voidfraction"))
+        return wd, out, p, a
+
+    def check_ergun(self, U):
+        wd, out, p, a = self.run_bed(U)
+        # cell layers k = 3 .. 11 lie inside the bed (z = 12 .. 48 mm); compare layers 4 and 10
+        eps4, eps10 = layer_mean(a, 5, 5, 4), layer_mean(a, 5, 5, 10)
+        self.assertAlmostEqual(eps4, 1 - math.pi / 6, places=9)
+        self.assertAlmostEqual(eps10, 1 - math.pi / 6, places=9)
+        # kinematic p: dp/dz = rho * (p10 - p4) / (6 cells * 4 mm)
+        grad = RHO * (layer_mean(p, 5, 5, 4) - layer_mean(p, 5, 5, 10)) / 0.024
+        expect = ergun_gradient(1 - math.pi / 6, 1e-3, U)
+        print("U %.3g m/s: dp/dz %.5g Pa/m, Ergun %.5g Pa/m, ratio %.4f" % (U, grad, expect, grad / expect))
+        self.assertLess(abs(grad / expect - 1), 0.05)
+        rep = C.coupling_report(out)
+        # void fraction conservation: sum (1 - eps) V = particle volume (no clipping, all inside)
+        self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
+        self.assertAlmostEqual(rep["particles"], 16000 * math.pi / 6 * 1e-9, delta=1e-15)
+        return rep
+
+    def test_ergun_low_velocity(self):
+        self.check_ergun(0.05)
+
+    def test_ergun_high_velocity(self):
+        self.check_ergun(0.3)
+
+    def test_momentum_balance_explicit(self):
+        """explicit exchange: the drag on all particles and the fluid's source are opposite,
+        to round-off"""
+        wd, out, p, a = self.run_bed(0.1, coupling="explicit")
+        rep = C.coupling_report(out)
+        fz = rep["drag"][2]
+        self.assertGreater(fz, 0.0)
+        for d in range(3):
+            self.assertLess(abs(rep["drag"][d] + rep["source"][d]), 1e-12 * abs(fz) + 1e-18)
+
+    def test_void_fraction_models_conserve_volume(self):
+        for vf in ("centre", "divided"):
+            with self.subTest(model=vf):
+                wd, out, p, a = self.run_bed(0.1, vf=vf)
+                rep = C.coupling_report(out)
+                self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
+
+
+class BadInput(unittest.TestCase):
+    def test_missing_coupling_dictionary(self):
+        wd = C.prepare("packed_bed")
+        os.remove(os.path.join(wd, "constant", "couplingProperties"))
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("couplingProperties", out)
+
+    def test_cfd_step_not_a_multiple(self):
+        wd = C.prepare("packed_bed", {"system/controlDict": [(r"^deltaT\s+\S+;", "deltaT 1.3e-3;")]})
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("is not a multiple of the DEM time step", out)
+
+    def test_particles_outside_the_mesh(self):
+        wd = C.prepare("packed_bed", {"in.liggghts": [(r"^run 0", "create_atoms 1 single 0.01 0.01 0.07 units box\nrun 0")],
+                                      })
+        # the DEM box must hold the stray particle: make it taller than the CFD mesh
+        path = os.path.join(wd, "in.liggghts")
+        text = open(path).read().replace("block 0 0.02 0 0.02 0 0.06 units box", "block 0 0.02 0 0.02 0 0.08 units box", 1)
+        open(path, "w").write(text)
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("outside the CFD mesh at the start", out)
+        self.assertTrue(re.search(r"1 of 16001 particles", out), out[-2000:])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
