@@ -4,6 +4,7 @@ Each test runs a small OpenFOAM case from tests/cfd/cases and asserts physics ag
 closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
   PackedBed         pressure drop through a fixed bed against Ergun, at two velocities;
                     void-fraction conservation; momentum balance particles <-> fluid
+  SettlingSphere    one sphere settling in water reaches its terminal velocity
   BadInput          missing dictionary, a CFD step that is not a multiple of the DEM step,
                     particles outside the mesh at the start
 """
@@ -34,11 +35,16 @@ class PackedBed(unittest.TestCase):
     """1 mm spheres on a simple cubic lattice (eps = 1 - pi/6 in every bed cell), 4 mm cells,
     air at superficial velocity U from below, laminar; steady after 0.4 s"""
 
-    def run_bed(self, U, coupling="semiImplicit", vf="porousCube"):
-        wd = C.prepare("packed_bed", {
+    def run_bed(self, U, coupling="semiImplicit", vf="porousCube", dt=None):
+        edits = {
             "0/U": [(r"uniform \(0 0 0\.1\)", "uniform (0 0 %g)" % U)],
             "constant/couplingProperties": [(r"momentumCoupling\s+\w+;", "momentumCoupling %s;" % coupling),
-                                            (r"voidFractionModel\s+\w+;", "voidFractionModel %s;" % vf)]})
+                                            (r"voidFractionModel\s+\w+;", "voidFractionModel %s;" % vf)]}
+        if dt:
+            edits["system/controlDict"] = [(r"^deltaT\s+\S+;", "deltaT %g;" % dt), (r"^endTime\s+\S+;", "endTime 0.02;"),
+                                           (r"^writeInterval\s+\S+;", "writeInterval 0.02;")]
+            edits["in.liggghts"] = [(r"^timestep\s+\S+", "timestep %g" % (dt / 2))]
+        wd = C.prepare("packed_bed", edits)
         out = C.run(wd)
         t = C.last_time(wd)
         p = C.read_internal_field(os.path.join(wd, t, "p"))
@@ -71,12 +77,24 @@ class PackedBed(unittest.TestCase):
     def test_momentum_balance_explicit(self):
         """explicit exchange: the drag on all particles and the fluid's source are opposite,
         to round-off"""
-        wd, out, p, a = self.run_bed(0.1, coupling="explicit")
+        # explicit exchange needs beta dt / (rho eps) < 1: a shorter step
+        wd, out, p, a = self.run_bed(0.1, coupling="explicit", dt=2e-4)
         rep = C.coupling_report(out)
         fz = rep["drag"][2]
         self.assertGreater(fz, 0.0)
         for d in range(3):
             self.assertLess(abs(rep["drag"][d] + rep["source"][d]), 1e-12 * abs(fz) + 1e-18)
+
+    def test_parallel_equals_serial(self):
+        """mpirun -np 2: OpenFOAM decomposed in z across the bed, LIGGGHTS on the same ranks;
+        the total drag and the void fraction match the serial run"""
+        wd1 = C.prepare("packed_bed")
+        r1 = C.coupling_report(C.run(wd1))
+        wd2 = C.prepare("packed_bed")
+        r2 = C.coupling_report(C.run(wd2, np=2))
+        self.assertLess(abs(r2["drag"][2] / r1["drag"][2] - 1), 1e-6)
+        self.assertLess(abs(r2["solid"] / r2["particles"] - 1), 1e-10)
+        self.assertAlmostEqual(r2["particles"], r1["particles"], delta=1e-12 * r1["particles"])
 
     def test_void_fraction_models_conserve_volume(self):
         for vf in ("centre", "divided"):
@@ -84,6 +102,38 @@ class PackedBed(unittest.TestCase):
                 wd, out, p, a = self.run_bed(0.1, vf=vf)
                 rep = C.coupling_report(out)
                 self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
+
+
+def terminal_velocity(rho_p, d, rho, mu, g):
+    """(rho_p - rho) g = 3/4 Cd(Re) rho u^2 / d, Schiller-Naumann Cd, by bisection"""
+    def cd(re):
+        return 0.44 if re > 1000 else 24 / re * (1 + 0.15 * re ** 0.687)
+    lo, hi = 0.0, 10.0
+    for _ in range(200):
+        m = 0.5 * (lo + hi)
+        if (rho_p - rho) * g - 0.75 * cd(rho * d * m / mu) * rho * m * m / d > 0:
+            lo = m
+        else:
+            hi = m
+    return 0.5 * (lo + hi)
+
+
+class SettlingSphere(unittest.TestCase):
+    """one 0.5 mm glass sphere released in a water column (10 mm cells, eps -> 1): it reaches
+    the Wen-Yu / Schiller-Naumann terminal velocity with buoyancy from the pressure gradient"""
+
+    def test_terminal_velocity(self):
+        wd = C.prepare("settling")
+        out = C.run(wd)
+        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
+        late = [r[2] for r in rows if r[0] >= 0.15]
+        self.assertGreater(len(late), 20)
+        v = -sum(late) / len(late)
+        ut = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
+        print("settling: %.5f m/s, prediction %.5f m/s (Re %.1f), ratio %.4f" % (v, ut, 1000 * 5e-4 * ut / 1e-3, v / ut))
+        self.assertLess(abs(v / ut - 1), 0.02)
+        # steady: no drift over the late window
+        self.assertLess(max(late) - min(late), 0.005 * ut)
 
 
 class BadInput(unittest.TestCase):
@@ -99,8 +149,8 @@ class BadInput(unittest.TestCase):
         self.assertIn("is not a multiple of the DEM time step", out)
 
     def test_particles_outside_the_mesh(self):
-        wd = C.prepare("packed_bed", {"in.liggghts": [(r"^run 0", "create_atoms 1 single 0.01 0.01 0.07 units box\nrun 0")],
-                                      })
+        wd = C.prepare("packed_bed", {"in.liggghts": [
+            (r"^run 0", "create_atoms 1 single 0.01 0.01 0.07 units box\nset atom 16001 diameter ${dp} density 2500\nrun 0")]})
         # the DEM box must hold the stray particle: make it taller than the CFD mesh
         path = os.path.join(wd, "in.liggghts")
         text = open(path).read().replace("block 0 0.02 0 0.02 0 0.06 units box", "block 0 0.02 0 0.02 0 0.08 units box", 1)

@@ -79,7 +79,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh, int, char**)
             << "liggghtsScript " << casePath << " not found" << exit(FatalIOError);
     }
     std::vector<std::string> args;
-    const wordList extra(dict_.getOrDefault<wordList>("liggghtsArguments", wordList()));
+    const List<string> extra(dict_.getOrDefault<List<string>>("liggghtsArguments", List<string>()));
     forAll(extra, k) args.push_back(extra[k]);
     bool haveLog = false;
     for (const std::string& a : args) haveLog = haveLog || a == "-log";

@@ -3,7 +3,7 @@
 
   Reads constant/couplingProperties:
       liggghtsScript      in.liggghts;       // the DEM input (relative to the case)
-      liggghtsArguments   (-var size small); // optional command-line arguments
+      liggghtsArguments   ("-var" "size" "small"); // optional command-line arguments (strings)
       dragModel           gidaspow;          // run-time selectable
       voidFractionModel   porousCube;        // centre | divided | porousCube
       forceModels         (drag pressureGradient);
