@@ -5,6 +5,8 @@ closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
   PackedBed         pressure drop through a fixed bed against Ergun, at two velocities;
                     void-fraction conservation; momentum balance particles <-> fluid
   SettlingSphere    one sphere settling in water reaches its terminal velocity
+  FluidisedBed      pressure drop = buoyant weight / area above fluidisation, U_mf against
+                    Ergun, and the same for a bed of l = 2 grains (CG equivalence)
   BadInput          missing dictionary, a CFD step that is not a multiple of the DEM step,
                     particles outside the mesh at the start
 """
@@ -134,6 +136,58 @@ class SettlingSphere(unittest.TestCase):
         self.assertLess(abs(v / ut - 1), 0.02)
         # steady: no drift over the late window
         self.assertLess(max(late) - min(late), 0.005 * ut)
+
+
+def ergun_umf(eps, d, rho_p, rho=RHO, mu=MU, g=9.81):
+    """superficial velocity at which Ergun's pressure drop equals the bed's buoyant weight"""
+    a = 150 * (1 - eps) ** 2 * mu / (eps ** 3 * d * d)
+    b = 1.75 * (1 - eps) * rho / (eps ** 3 * d)
+    c = (1 - eps) * (rho_p - rho) * g
+    return (-a + math.sqrt(a * a + 4 * b * c)) / (2 * b)
+
+
+class FluidisedBed(unittest.TestCase):
+    """a bed of 9.5 g of 1 mm glass spheres in a 20 x 20 mm column of air, the inlet velocity
+    ramped from 0 to 1.2 m/s over 0.8 s: below fluidisation the pressure drop follows the
+    fixed bed, above it equals the bed's buoyant weight per area. The same bed made of l = 2
+    grains (volume-based CG scaling) gives the same pressure drop and minimum fluidisation."""
+
+    A, H, MBED, RHOP = 4e-4, 0.08, 0.0095, 2500.0
+
+    def run_bed(self, l):
+        wd = C.prepare("fluidised_bed", {"in.liggghts": [(r"^variable l   index 1", "variable l   index %d" % l)]})
+        out = C.run(wd, timeout=2400)
+        m = re.search(r"bed mass (\S+) kg in (\d+) grains of factor \S+, top (\S+) m", out)
+        mass, top = float(m.group(1)), float(m.group(3))
+        path = os.path.join(wd, "postProcessing", "pin", "0", "surfaceFieldValue.dat")
+        rows = [list(map(float, l.split())) for l in open(path) if not l.startswith("#")]
+        # pressure drop of the bed: inlet pressure minus the fluid column's hydrostatic part
+        dp = [(1.2 * r[0] / 0.8, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] <= 0.8] + \
+             [(1.2, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] > 0.8]
+        weight = mass * 9.81 * (1 - RHO / self.RHOP) / self.A
+        plateau = [p for U, p in dp if U >= 1.0]
+        plateau = sum(plateau) / len(plateau)
+        # fixed-bed part: least squares of dp = a U + b U^2 for U in [0.1, 0.35]
+        fix = [(U, p) for U, p in dp if 0.1 <= U <= 0.35]
+        s11 = sum(U ** 2 for U, _ in fix); s12 = sum(U ** 3 for U, _ in fix); s22 = sum(U ** 4 for U, _ in fix)
+        t1 = sum(U * p for U, p in fix); t2 = sum(U * U * p for U, p in fix)
+        det = s11 * s22 - s12 * s12
+        a, b = (t1 * s22 - t2 * s12) / det, (s11 * t2 - s12 * t1) / det
+        umf = (-a + math.sqrt(a * a + 4 * b * plateau)) / (2 * b)
+        eps0 = 1 - mass / self.RHOP / (self.A * top)
+        return dict(weight=weight, plateau=plateau, umf=umf, eps0=eps0, umf_ergun=ergun_umf(eps0, 1e-3, self.RHOP),
+                    out=out)
+
+    def test_fluidisation_and_cg_equivalence(self):
+        r1 = self.run_bed(1)
+        r2 = self.run_bed(2)
+        for l, r in ((1, r1), (2, r2)):
+            print("l=%d: plateau %.2f Pa, buoyant weight / area %.2f Pa (ratio %.4f); U_mf %.3f m/s measured, "
+                  "%.3f m/s by Ergun at the initial eps %.3f" % (l, r["plateau"], r["weight"], r["plateau"] / r["weight"],
+                                                               r["umf"], r["umf_ergun"], r["eps0"]))
+            self.assertLess(abs(r["plateau"] / r["weight"] - 1), 0.03)
+        self.assertLess(abs(r2["plateau"] / r1["plateau"] - 1), 0.03)
+        self.assertLess(abs(r2["umf"] / r1["umf"] - 1), 0.03)
 
 
 class BadInput(unittest.TestCase):

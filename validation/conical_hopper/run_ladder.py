@@ -18,22 +18,27 @@ import hopper_ladder as L  # noqa: E402
 D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
 
 
-def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True):
-    return L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2)), l / 4.0, float(l),
-                     paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
-                     main=not label.startswith("MCG 8/4/2 (z2"))
+def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001"):
+    v = L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2), thr=thr), l / 4.0, float(l),
+                  paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
+                  main=not label.startswith("MCG 8/4/2 (z2"))
+    v.group = "MCG 8/4/2, threshold 0.1 %"
+    return v
 
 
 VARIANTS = [
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=0.0, paper_tnorm=1.0),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.213, paper_tnorm=0.125),
     L.Variant("cg8", "CG l=8", dict(mode="cg", l="8"), 8.0, 8.0, paper_delta=-0.459, paper_tnorm=0.014),
-    # the paper's placements, read as heights above the orifice entrance (see the example's README)
+    # the paper's placements, read as heights above the orifice entrance (see the example's
+    # README); growth threshold 0.1 % (the paper's 1.5 % over-predicts: validation/README.md)
     mcg("mcg842", 8, 0.03, 0.015, "MCG 8/4/2 (1)", -0.005, 0.040),
     mcg("mcg842b", 8, 0.025, 0.01, "MCG 8/4/2 (2)", -0.005, 0.022),
     mcg("mcg1684", 16, 0.025, 0.01, "MCG 16/8/4", -0.208, 0.004, study=False),
     # zone-placement study: with the two above, the finest zone at 1.25, 2.5 and 3.75 orifice sizes
     mcg("mcg842_z05", 8, 0.02, 0.005, "MCG 8/4/2 (z2 1.25 d0)"),
+    # the paper's growth threshold, for comparison
+    mcg("mcg842_thr15", 8, 0.03, 0.015, "MCG 8/4/2 (1) thr 1.5%", study=False, thr="0.015"),
 ]
 
 CASE = L.Case(HERE, "conical_hopper", "in.conical_hopper", VARIANTS,

@@ -34,6 +34,7 @@ VARIANTS = [
     # the paper's growth threshold (1.5 % of the diameter) and ours (0.1 %): see validation/README.md
     mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 thr 1.5%", paper=-0.018),
     mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 thr 0.1%", paper=-0.018),
+    mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
     # zone-placement study (threshold 0.1 %)
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
