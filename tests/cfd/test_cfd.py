@@ -87,6 +87,20 @@ class PackedBed(unittest.TestCase):
         for d in range(3):
             self.assertLess(abs(rep["drag"][d] + rep["source"][d]), 1e-12 * abs(fz) + 1e-18)
 
+    def test_k_epsilon(self):
+        """the standard k-epsilon model (fluid-fraction weighted) runs in the coupled solver: it
+        makes a positive eddy viscosity, and the bed's drag still sets the pressure drop"""
+        wd = C.prepare("packed_bed", {"constant/turbulenceProperties": [
+            (r"simulationType\s+laminar;", "simulationType RAS;\nRAS { RASModel kEpsilon; turbulence on; printCoeffs on; }")]})
+        out = C.run(wd)
+        self.assertIn("kEpsilon", out)
+        t = C.last_time(wd)
+        nut = C.read_internal_field(os.path.join(wd, t, "nut"))
+        self.assertGreater(max(nut), 0.0)
+        p = C.read_internal_field(os.path.join(wd, t, "p"))
+        grad = RHO * (layer_mean(p, 5, 5, 4) - layer_mean(p, 5, 5, 10)) / 0.024
+        self.assertLess(abs(grad / ergun_gradient(1 - math.pi / 6, 1e-3, 0.1) - 1), 0.05)
+
     def test_parallel_equals_serial(self):
         """mpirun -np 2: OpenFOAM decomposed in z across the bed, LIGGGHTS on the same ranks;
         the total drag and the void fraction match the serial run"""
