@@ -245,6 +245,13 @@ def plots(case, rows):
 
 def main(case, argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:  # the figures need the project's virtual environment
+        venv = os.path.join(ROOT, ".venv", "bin", "python")
+        if os.path.exists(venv) and os.path.realpath(sys.executable) != os.path.realpath(venv):
+            os.execv(venv, [venv, os.path.abspath(sys.argv[0])] + argv)
+        sys.exit("matplotlib is missing: run scripts/setup (it creates .venv with the pinned requirements)")
     ap = argparse.ArgumentParser(description=sys.modules["__main__"].__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--tend", type=float, default=case.tend, help="simulated discharge time [s]")

@@ -162,7 +162,7 @@ def ergun_umf(eps, d, rho_p, rho=RHO, mu=MU, g=9.81):
 
 class FluidisedBed(unittest.TestCase):
     """a bed of 9.5 g of 1 mm glass spheres in a 20 x 20 mm column of air, the inlet velocity
-    ramped from 0 to 1.2 m/s over 0.8 s: below fluidisation the pressure drop follows the
+    ramped from 0 to 0.9 m/s over 0.6 s and held to 1.2 s: below fluidisation the pressure drop follows the
     fixed bed, above it equals the bed's buoyant weight per area. The same bed made of l = 2
     grains (volume-based CG scaling) gives the same pressure drop and minimum fluidisation."""
 
@@ -176,10 +176,10 @@ class FluidisedBed(unittest.TestCase):
         path = os.path.join(wd, "postProcessing", "pin", "0", "surfaceFieldValue.dat")
         rows = [list(map(float, l.split())) for l in open(path) if not l.startswith("#")]
         # pressure drop of the bed: inlet pressure minus the fluid column's hydrostatic part
-        dp = [(1.2 * r[0] / 0.8, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] <= 0.8] + \
-             [(1.2, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] > 0.8]
+        dp = [(0.9 * r[0] / 0.6, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] <= 0.6] + \
+             [(0.9, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] > 0.6]
         weight = mass * 9.81 * (1 - RHO / self.RHOP) / self.A
-        plateau = [p for U, p in dp if U >= 1.0]
+        plateau = [p for (U, p), r in zip(dp, rows) if r[0] >= 0.7]  # held at 0.9 m/s from 0.6 s
         plateau = sum(plateau) / len(plateau)
         # fixed-bed part: least squares of dp = a U + b U^2 for U in [0.1, 0.35]
         fix = [(U, p) for U, p in dp if 0.1 <= U <= 0.35]

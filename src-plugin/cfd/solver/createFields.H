@@ -29,12 +29,22 @@ const scalar rhoValue
 const scalar nuValue(laminarTransport.nu()().primitiveField()[0]);
 
 Info<< "Creating the void fraction field (fluid fraction)\n" << endl;
+// without a 0/voidfraction file: 1 on the patches where U is given (inlets: the velocity set
+// there is superficial, so the volume flux through them is U A), zero gradient elsewhere
+wordList alphaPatchTypes(mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName);
+forAll(mesh.boundary(), patchi)
+{
+    if (U.boundaryField()[patchi].fixesValue() && !isA<wallFvPatch>(mesh.boundary()[patchi]))
+    {
+        alphaPatchTypes[patchi] = fixedValueFvPatchScalarField::typeName;
+    }
+}
+IOobject alphaIO("voidfraction", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE);
 volScalarField alpha
 (
-    IOobject("voidfraction", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
-    mesh,
-    dimensionedScalar("one", dimless, 1.0),
-    zeroGradientFvPatchScalarField::typeName
+    alphaIO.typeHeaderOk<volScalarField>(true)
+  ? volScalarField(alphaIO, mesh)
+  : volScalarField(alphaIO, mesh, dimensionedScalar("one", dimless, 1.0), alphaPatchTypes)
 );
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);

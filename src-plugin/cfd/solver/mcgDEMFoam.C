@@ -16,6 +16,8 @@
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
+#include "wallFvPatch.H"
+#include "fixedValueFvPatchFields.H"
 #include "particleCoupling.H"
 
 int main(int argc, char *argv[])
