@@ -11,9 +11,10 @@
     }
     phiHbyA += phiForces;
 
-    // -eps grad p: the flux of eps U carries eps_f^2 rAU_f grad p
+    // -eps grad p: the flux of eps U carries eps_f^2 rAU_f grad p; a fixedFluxPressure
+    // boundary sets the gradient that makes phi = phiHbyA - eps_f rAU_f snGrad(p) |Sf|
     surfaceScalarField Dp("Dp", alphaf*alphaf*rAUf);
-    constrainPressure(p, U, phiHbyA, Dp);
+    constrainPressure(p, U, phiHbyA, surfaceScalarField(alphaf*rAUf));
 
     while (pimple.correctNonOrthogonal())
     {
