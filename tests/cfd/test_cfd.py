@@ -7,6 +7,7 @@ closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
   SettlingSphere    one sphere settling in water reaches its terminal velocity
   FluidisedBed      pressure drop = buoyant weight / area above fluidisation, U_mf against
                     Ergun, and the same for a bed of l = 2 grains (CG equivalence)
+  LeavingTheMesh    a particle that leaves the mesh is reported, the run goes on
   BadInput          missing dictionary, a CFD step that is not a multiple of the DEM step,
                     particles outside the mesh at the start
 """
@@ -202,6 +203,23 @@ class FluidisedBed(unittest.TestCase):
             self.assertLess(abs(r["plateau"] / r["weight"] - 1), 0.03)
         self.assertLess(abs(r2["plateau"] / r1["plateau"] - 1), 0.03)
         self.assertLess(abs(r2["umf"] / r1["umf"] - 1), 0.03)
+
+
+class LeavingTheMesh(unittest.TestCase):
+    def test_particle_leaving_is_reported_and_run_goes_on(self):
+        """a sphere shot upward out of the top of the water column (the DEM box reaches above
+        the CFD mesh):
+        the solver reports it, gives it no fluid force, and the run finishes"""
+        wd = C.prepare("settling", {
+            "in.liggghts": [(r"block 0 0.03 0 0.03 0 0.15 units box", "block 0 0.03 0 0.03 0 0.3 units box"),
+                            (r"single 0.015 0.015 0.14 units box", "single 0.015 0.015 0.1497 units box"),
+                            (r"^fix  integr all nve/sphere", "velocity all set 0 0 2\nfix  integr all nve/sphere")],
+            "system/controlDict": [(r"^endTime\s+\S+;", "endTime 0.05;"), (r"^writeInterval\s+\S+;", "writeInterval 0.05;")]})
+        out = C.run(wd)
+        self.assertIn("1 particle(s) outside the CFD mesh", out)
+        self.assertIn("End", out)
+        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
+        self.assertGreater(rows[-1][1], 0.15)  # it did leave
 
 
 class BadInput(unittest.TestCase):
