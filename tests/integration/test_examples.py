@@ -55,7 +55,7 @@ class ConicalHopper(unittest.TestCase):
     def test_mcg_refines_before_the_orifice(self):
         """a short MCG 8/4/2 discharge: grains reach the orifice only at the finest level,
         and the counted mass equals the mass that left the hopper"""
-        out, text = conical("mode", "mcg", "tfill", "0.12", "tend", "0.03")
+        out, text = conical("mode", "mcg", "tfill", "0.12", "tend", "0.06")
         self.assertNotIn("ERROR", text)
         self.assertNotIn("entities lost", text)
         rows = H.read_table(os.path.join(out, "discharge.txt"))
@@ -76,7 +76,7 @@ class ConicalHopper(unittest.TestCase):
         m0 = [float(l.split()[3]) for l in text.splitlines() if l.startswith("MCG opening with")]
         self.assertEqual(len(m0), 1)
         m_left = sum(a["f_cgFactor"] ** 3 for a in atoms) * mp
-        self.assertAlmostEqual(rows[-1][0], 0.03, places=6)
+        self.assertAlmostEqual(rows[-1][0], 0.06, places=6)
         self.assertLess(abs(m0[0] * mp - m_left - rows[-1][1]), 1e-9 * m0[0] * mp)
 
     def test_parameter_check(self):

@@ -78,7 +78,7 @@ TEST(Drag, TerminalVelocityBalancesWeight)
     EXPECT_NEAR(K * ut, (rp - RHO) * V * g, 1e-9 * rp * V * g);
   }
   // Stokes: (rho_p - rho) g d^2 / (18 mu) for a small particle
-  const double d = 1e-5, ut = D::terminal_velocity(rp, d, RHO, MU, g);
+  const double d = 1e-6, ut = D::terminal_velocity(rp, d, RHO, MU, g);  // Re ~ 5e-5
   EXPECT_NEAR(ut / ((rp - RHO) * g * d * d / (18 * MU)), 1.0, 1e-3);
 }
 
