@@ -144,38 +144,41 @@ def write_csv(case, rows, args, argv):
     print(open(path).read())
 
 
+def _save(fig, case, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(case.here, name), dpi=120)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
 def plots(case, rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    main = [x for x in rows if x["v"].main]
+    shown = [x for x in rows if x["v"].main]
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for x in main:
+    for x in shown:
         ax.plot([r[0] for r in x["data"]], [1e3 * r[1] for r in x["data"]], label=x["v"].label)
     ax.set_xlabel("time after opening [s]")
     ax.set_ylabel("discharged mass [g]")
     ax.set_title(case.title + ": discharge")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(case.here, "discharge.png"), dpi=120)
-    plt.close(fig)
+    _save(fig, case, "discharge.png")
 
-    fig, ax = plt.subplots(figsize=(1.2 * len(main) + 2, 4))
-    xs = range(1, len(main))
-    ax.bar([i - 0.2 for i in xs], [main[i]["delta"] for i in xs], 0.4, yerr=[main[i]["delta_se"] for i in xs],
+    fig, ax = plt.subplots(figsize=(1.2 * len(shown) + 2, 4))
+    xs = range(1, len(shown))
+    ax.bar([i - 0.2 for i in xs], [shown[i]["delta"] for i in xs], 0.4, yerr=[shown[i]["delta_se"] for i in xs],
            label="this work (reduced case)", capsize=3)
-    ax.bar([i + 0.2 for i in xs], [main[i]["v"].paper_delta or 0.0 for i in xs], 0.4, label="Brandt et al. 2024")
+    ax.bar([i + 0.2 for i in xs], [shown[i]["v"].paper_delta or 0.0 for i in xs], 0.4, label="Brandt et al. 2024")
     ax.set_xticks(list(xs))
-    ax.set_xticklabels([main[i]["v"].label for i in xs], fontsize=8)
+    ax.set_xticklabels([shown[i]["v"].label for i in xs], fontsize=8)
     ax.axhline(0, color="k", lw=0.8)
     ax.set_ylabel("relative deviation of the discharge rate\nagainst " + case.ref_label)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(case.here, "deviation.png"), dpi=120)
-    plt.close(fig)
+    _save(fig, case, "deviation.png")
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for k, x in enumerate(main[1:]):
+    for k, x in enumerate(shown[1:]):
         c = "C%d" % k
         ax.errorbar(x["t_norm"], abs(x["delta"]), yerr=x["delta_se"], fmt="o", color=c, label=x["v"].label)
         if x["v"].paper_tnorm is not None and x["v"].paper_delta is not None:
@@ -186,9 +189,7 @@ def plots(case, rows):
     ax.set_ylabel("|relative deviation|")
     ax.set_title("Accuracy against cost")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(case.here, "cost.png"), dpi=120)
-    plt.close(fig)
+    _save(fig, case, "cost.png")
 
     study = [x for x in rows if x["v"].zone_dist is not None]
     if study:
@@ -208,14 +209,12 @@ def plots(case, rows):
         ax.set_ylabel("relative deviation of the discharge rate")
         ax.set_title(case.title + ": zone placement")
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(case.here, "placement.png"), dpi=120)
-        plt.close(fig)
+        _save(fig, case, "placement.png")
 
-    fig, axes = plt.subplots(1, len(main), figsize=(2.6 * len(main), 4.2), sharey=True)
+    fig, axes = plt.subplots(1, len(shown), figsize=(2.6 * len(shown), 4.2), sharey=True)
     sc = None
     px, pz = case.projection
-    for ax, x in zip(axes, main):
+    for ax, x in zip(axes, shown):
         d = os.path.join(case.here, "runs", x["v"].name)
         snaps = sorted((f for f in os.listdir(d) if f.startswith("snap.")), key=lambda f: int(f.split(".")[1]))
         if not snaps:

@@ -5,6 +5,7 @@
 #include "error.h"
 #include "fix_property_atom.h"
 #include "modify.h"
+#include "update.h"
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -19,6 +20,7 @@ FixMcgCfdForce::FixMcgCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   global_freq = 1;
   extvector = 1;
   total_[0] = total_[1] = total_[2] = 0.0;
+  total_step_ = -1;
 }
 
 void FixMcgCfdForce::post_create()
@@ -48,17 +50,25 @@ void FixMcgCfdForce::post_force(int)
 {
   // the property holds the force per unit mass: MCG children and merged grains inherit it
   // (copied, mass-weighted on merges) and keep the force proportional to their mass
+  total_step_ = -1;  // the coupling may have written new values since the last sum
   double **f = atom->f;
   double **a = fix_force_->array_atom;
   const double *m = atom->rmass;
-  double loc[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int d = 0; d < 3; ++d) {
-      const double fi = m[i] * a[i][d];
-      f[i][d] += fi;
-      loc[d] += fi;
-    }
-  MPI_Allreduce(loc, total_, 3, MPI_DOUBLE, MPI_SUM, world);
+    for (int d = 0; d < 3; ++d) f[i][d] += m[i] * a[i][d];
 }
 
-double FixMcgCfdForce::compute_vector(int n) { return total_[n]; }
+/* the total is summed only when output asks for it (one collective per step at most) */
+double FixMcgCfdForce::compute_vector(int n)
+{
+  if (total_step_ != update->ntimestep) {
+    total_step_ = update->ntimestep;
+    double **a = fix_force_->array_atom;
+    const double *m = atom->rmass;
+    double loc[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < atom->nlocal; ++i)
+      for (int d = 0; d < 3; ++d) loc[d] += m[i] * a[i][d];
+    MPI_Allreduce(loc, total_, 3, MPI_DOUBLE, MPI_SUM, world);
+  }
+  return total_[n];
+}

@@ -9,7 +9,7 @@
    unit mass, because atoms created by the MCG zones inherit property values (copied to
    children, mass-weighted on merges): their force then stays their mass share until the
    next coupling gives them their own.
-   Global vector (f_ID[1..3]): the total force added in the last step [N].
+   Global vector (f_ID[1..3]): the total force added in the current step [N].
 */
 #ifdef FIX_CLASS
 
@@ -40,6 +40,7 @@ class FixMcgCfdForce : public Fix {
  private:
   class FixPropertyAtom *fix_force_;
   double total_[3];
+  bigint total_step_;  // step the total was last summed at
 };
 
 }  // namespace LAMMPS_NS

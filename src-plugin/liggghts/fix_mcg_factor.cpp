@@ -1,6 +1,7 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS. */
 
 #include "fix_mcg_factor.h"
+#include "mcg_log.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -401,8 +402,7 @@ void FixMcgFactor::post_run()
     char line[300];
     snprintf(line, sizeof line, "mcg/factor %s: %.3g s in growth (%.2f%% of the run); %ld refinements, %ld coarsenings so far",
              id, t, 100.0 * t / total, (long)nrefine_, (long)ncoarsen_);
-    if (screen) fprintf(screen, "%s\n", line);
-    if (logfile) fprintf(logfile, "%s\n", line);
+    mcg_log_line(screen, logfile, line);
   }
 }
 void FixMcgFactor::pre_neighbor() { refresh(false); }
@@ -529,8 +529,7 @@ void FixMcgFactor::add_levels(const std::vector<double> &local_new)
     int m = snprintf(line, sizeof line, "mcg/factor: %d factor level(s):", levels_.size());
     for (int k = 0; k < levels_.size() && m < (int)sizeof line - 16; ++k)
       m += snprintf(line + m, sizeof line - m, " %.6g", levels_.factor(k));
-    if (screen) fprintf(screen, "%s\n", line);
-    if (logfile) fprintf(logfile, "%s\n", line);
+    mcg_log_line(screen, logfile, line);
   }
 }
 

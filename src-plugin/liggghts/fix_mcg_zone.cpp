@@ -1,6 +1,7 @@
 /* liggghts-mcg: common part of the MCG zone fixes.  GPL-2.0-or-later, as LIGGGHTS. */
 
 #include "fix_mcg_zone.h"
+#include "mcg_log.h"
 
 #include <cmath>
 #include <cstdio>
@@ -135,8 +136,7 @@ void FixMcgZone::post_run()
     char line[300];
     snprintf(line, sizeof line, "%s %s: %ld %s in this run, %.3g s in its passes (%.2f%% of the run)",
              style, id, (long)ndone_run_, what(), t, 100.0 * t / total);
-    if (screen) fprintf(screen, "%s\n", line);
-    if (logfile) fprintf(logfile, "%s\n", line);
+    mcg_log_line(screen, logfile, line);
   }
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "atom.h"
+#include "mcg_log.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_mcg_factor.h"
@@ -172,8 +173,7 @@ class ContactTable : protected Pointers {
              caller_, mcg::scaling_name(scaling_), tmin, f[amin], imin, jmin, is_wall_ ? ", wall" : "",
              dt / tmin);
     if (!is_wall_) {
-      if (screen) fprintf(screen, "%s\n", msg);
-      if (logfile) fprintf(logfile, "%s\n", msg);
+      mcg_log_line(screen, logfile, msg);
     }
     if (dt > dt_fraction_ * tmin) {
       char w[500];

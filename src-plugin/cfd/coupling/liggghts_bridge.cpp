@@ -127,11 +127,5 @@ void LiggghtsBridge::set_forces(const std::vector<double> &f)
     for (int d = 0; d < 3; ++d) a[i][d] = f[3 * (size_t)(offset_ + i) + d] / m[i];
 }
 
-void LiggghtsBridge::total_force(double out[3]) const
-{
-  LAMMPS_NS::FixMcgCfdForce *fix = force_fix(lmp_);
-  for (int d = 0; d < 3; ++d) out[d] = fix->compute_vector(d);
-}
-
 }  // namespace cfd
 }  // namespace mcg

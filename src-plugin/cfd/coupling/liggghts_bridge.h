@@ -47,8 +47,6 @@ class LiggghtsBridge {
   /* the fluid force per particle (3 per particle, in the order of the last gather, the same
      on every rank): each rank takes its own atoms' share */
   void set_forces(const std::vector<double> &f);
-  /* total force the fix added in the last DEM step [N] */
-  void total_force(double out[3]) const;
 
  private:
   LAMMPS_NS::LAMMPS *lmp_;

@@ -1,6 +1,5 @@
 /* liggghts-mcg: the CFD side of the in-process DEM-CFD coupling. GPL-2.0-or-later. */
 #include "particleCoupling.H"
-#include "clockTime.H"
 #include "voidfraction.h"
 
 #include <mpi.h>
@@ -16,7 +15,7 @@ double wallTime() { return MPI_Wtime(); }
 }
 
 
-particleCoupling::particleCoupling(const fvMesh& mesh, int, char**)
+particleCoupling::particleCoupling(const fvMesh& mesh)
 :
     mesh_(mesh),
     dict_
@@ -71,7 +70,6 @@ particleCoupling::particleCoupling(const fvMesh& mesh, int, char**)
     }
 
     const fileName script(dict_.get<fileName>("liggghtsScript"));
-    const fileName scriptPath(mesh.time().path()/".."/script);
     const fileName casePath(mesh.time().rootPath()/mesh.time().globalCaseName()/script);
     if (!isFile(casePath))
     {
@@ -227,7 +225,8 @@ void particleCoupling::evolve
     }
 
     // forces on the particles and the fluid's momentum source
-    const volVectorField gradp(fvc::grad(p));
+    tmp<volVectorField> tgradp;
+    if (pressureForce_) tgradp = fvc::grad(p);
     const scalar mu = rho*nu;
     force_.assign(3*size_t(n), 0.0);
     Ksl.primitiveFieldRef() = 0;
@@ -257,7 +256,7 @@ void particleCoupling::evolve
                 fExpl[c] -= Fd/(rho*V[c]);
             }
         }
-        if (pressureForce_) F -= P_.vol[k]*rho*gradp[c];
+        if (pressureForce_) F -= P_.vol[k]*rho*tgradp()[c];
         for (int d = 0; d < 3; ++d) force_[3*k + d] = F[d];
     }
     forAll(Ksl, c)

@@ -59,7 +59,7 @@ class particleCoupling
     label nCouplings_;
 
 public:
-    particleCoupling(const fvMesh& mesh, int argc, char** argv);
+    explicit particleCoupling(const fvMesh& mesh);
     ~particleCoupling();
 
     label demStepsPerCfdStep() const { return nDem_; }

@@ -48,7 +48,7 @@ int main(int argc, char *argv[])
 
     int result = 0;
     {
-        Foam::mcg::particleCoupling coupling(mesh, argc, argv);
+        Foam::mcg::particleCoupling coupling(mesh);
 
         // the state at the start: void fraction and forces from the initial particles
         coupling.evolve(alpha, Ksl, Us, fExpl, U, p, rhoValue, nuValue);
