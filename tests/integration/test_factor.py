@@ -244,6 +244,12 @@ class BadInput(unittest.TestCase):
         self.fails(base(cgfix="fix cg all mcg/factor dp -1") + "run 0\n", "dp", "> 0")
         self.fails(base(cgfix="fix cg all mcg/factor") + "run 0\n", "'dp'", "required")
 
+    def test_growth_keywords(self):
+        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_reneighbor 0") + "run 0\n",
+                   "growth_reneighbor", ">= 1", "'0'")
+        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_reneighbor") + "run 0\n",
+                   "growth_reneighbor", "number of steps")
+
 
 class Pile(unittest.TestCase):
     def test_settled_mixed_pile_stays_at_rest(self):
