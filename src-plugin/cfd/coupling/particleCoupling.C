@@ -32,6 +32,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     dragForce_(false),
     pressureForce_(false),
     implicit_(true),
+    superficialSlip_(true),
     alphaMin_(dict_.getOrDefault<scalar>("alphaMin", 0.3)),
     nDem_(0),
     nOutside_(0),
@@ -61,6 +62,14 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     {
         FatalIOErrorInFunction(dict_)
             << "momentumCoupling '" << mode << "' unknown (known: semiImplicit explicit)"
+            << exit(FatalIOError);
+    }
+    const word slip(dict_.getOrDefault<word>("slipVelocity", "superficial"));
+    if (slip == "cell") superficialSlip_ = false;
+    else if (slip != "superficial")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "slipVelocity '" << slip << "' unknown (known: superficial cell)"
             << exit(FatalIOError);
     }
     if (alphaMin_ <= 0 || alphaMin_ >= 1)
@@ -116,7 +125,8 @@ particleCoupling::~particleCoupling()
 void particleCoupling::evolve
 (
     volScalarField& alpha, volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl,
-    const volVectorField& U, const volScalarField& p, scalar rho, scalar nu
+    const volVectorField& U, const surfaceScalarField& alphaPhi, const volScalarField& p,
+    scalar rho, scalar nu
 )
 {
     const bool first = nCouplings_ == 0;
@@ -228,6 +238,16 @@ void particleCoupling::evolve
     tmp<volVectorField> tgradp;
     if (pressureForce_) tgradp = fvc::grad(p);
     const scalar mu = rho*nu;
+    // the fluid velocity the drag sees. 'cell': the solver's cell value, reconstructed from the
+    // interstitial face fluxes alphaPhi/alpha_f; where the void fraction jumps between the two
+    // faces of a cell (a bed on the inlet, the bed surface) that value is biased (a bed cell of
+    // eps 0.45 on an inlet face of eps 1 gets 2/3 of its interstitial velocity). 'superficial':
+    // the superficial velocity reconstructed from alphaPhi (continuous across such jumps)
+    // divided by the cell's eps. The fluid's implicit source is shifted by the same difference,
+    // so that in a steady state it is exactly minus the drag on the particles.
+    tmp<volVectorField> tUf;
+    if (superficialSlip_) tUf = fvc::reconstruct(alphaPhi)/alpha;
+    const volVectorField& Uf = superficialSlip_ ? tUf() : U;
     force_.assign(3*size_t(n), 0.0);
     Ksl.primitiveFieldRef() = 0;
     Us.primitiveFieldRef() = Zero;
@@ -241,7 +261,7 @@ void particleCoupling::evolve
         vector F(Zero);
         if (dragForce_)
         {
-            const vector ur(U[c] - v);
+            const vector ur(Uf[c] - v);
             const scalar K = drag_->K(P_.vol[k], P_.dp[k], alpha[c], rho, mu, mag(ur));
             const vector Fd(K*ur);
             F += Fd;
@@ -261,7 +281,7 @@ void particleCoupling::evolve
     }
     forAll(Ksl, c)
     {
-        if (Ksl[c] > 0) Us[c] /= Ksl[c];
+        if (Ksl[c] > 0) Us[c] = Us[c]/Ksl[c] + (U[c] - Uf[c]);
     }
     Ksl.correctBoundaryConditions();
     Us.correctBoundaryConditions();

@@ -43,6 +43,7 @@ class particleCoupling
     bool dragForce_;
     bool pressureForce_;
     bool implicit_;
+    bool superficialSlip_;  // slip from the superficial face fluxes (see evolve)
     scalar alphaMin_;
     label nDem_;
     std::unique_ptr<::mcg::cfd::LiggghtsBridge> dem_;
@@ -70,7 +71,8 @@ public:
     void evolve
     (
         volScalarField& alpha, volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl,
-        const volVectorField& U, const volScalarField& p, scalar rho, scalar nu
+        const volVectorField& U, const surfaceScalarField& alphaPhi, const volScalarField& p,
+        scalar rho, scalar nu
     );
 
     void addCfdTime(scalar t) { tCfd_ += t; }

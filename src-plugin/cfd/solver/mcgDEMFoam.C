@@ -51,7 +51,7 @@ int main(int argc, char *argv[])
         Foam::mcg::particleCoupling coupling(mesh);
 
         // the state at the start: void fraction and forces from the initial particles
-        coupling.evolve(alpha, Ksl, Us, fExpl, U, p, rhoValue, nuValue);
+        coupling.evolve(alpha, Ksl, Us, fExpl, U, alphaPhi, p, rhoValue, nuValue);
         alphaf = fvc::interpolate(alpha);
         alphaPhi = alphaf*phi;
 
@@ -61,7 +61,7 @@ int main(int argc, char *argv[])
             ++runTime;
             Info<< "Time = " << runTime.timeName() << nl << endl;
 
-            coupling.evolve(alpha, Ksl, Us, fExpl, U, p, rhoValue, nuValue);
+            coupling.evolve(alpha, Ksl, Us, fExpl, U, alphaPhi, p, rhoValue, nuValue);
 
             const double t0 = MPI_Wtime();
             alphaf = fvc::interpolate(alpha);

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Make and run a Wurster coater case (examples/wurster_coater) with mcgDEMFoam.
+
+  run_wurster.py --size tiny|small|paper --mode nocg|cg|mcg [--l L --lmid M --lmin F]
+                 [--law sds] [--tend T] [--tw0 T0 --tw1 T1] [--out DIR] [--np N] [--no-run]
+                 [--set VAR=VALUE ...] [-- extra make_wurster.py arguments]
+
+The case folder (default out/wurster-<size>-<mode>...) receives the mesh, fields and DEM walls
+from scripts/make_wurster.py, the solver dictionaries, the LIGGGHTS input of the example and
+constant/couplingProperties, which passes the -var settings to LIGGGHTS. Results land in the
+case folder: wurster.txt (time series), res.*.dump (residence records at the window's end),
+snap.*.dump, log.mcgDEMFoam (time shares). scripts/wurster_post.py reads them.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+EXAMPLE = os.path.join(ROOT, "examples", "wurster_coater")
+
+# reconstructed dimensions (see examples/wurster_coater/README.md)
+SIZES = {
+    # for this machine's ladders: about 9k particles
+    "tiny": ["--vessel-diameter", "0.05", "--vessel-height", "0.16", "--tube-inner", "0.020",
+             "--tube-outer", "0.024", "--tube-length", "0.08", "--plate-zones", "0.010:11,0.014:0.9,0.025:0.45",
+             "--fill", "0.03", "--refine-zone", "0.05", "0.03", "--count-height", "0.04",
+             "--spray-length", "0.03", "--cell", "0.0036"],
+    # the issue's reduced case: about 35k particles
+    "small": ["--vessel-diameter", "0.08", "--vessel-height", "0.25", "--tube-inner", "0.030",
+              "--tube-outer", "0.034", "--tube-length", "0.12", "--plate-zones", "0.015:11,0.021:0.9,0.04:0.45",
+              "--fill", "0.05", "--refine-zone", "0.08", "0.05", "--count-height", "0.06"],
+    # the paper's particle count (150k), dense bed 0.1 m, refinement cylinder 0.12 x 0.1 m
+    "paper": ["--vessel-diameter", "0.12", "--vessel-height", "0.45", "--tube-inner", "0.050",
+              "--tube-outer", "0.054", "--tube-length", "0.2", "--plate-zones", "0.025:11,0.035:0.9,0.06:0.45",
+              "--fill", "0.1", "--refine-zone", "0.12", "0.1", "--count-height", "0.1"],
+}
+
+DT_DEM = 2e-6
+AIR_RHO, AIR_MU = 1.225, 1.7894e-5
+
+
+def foam(cls, obj, body):
+    return "FoamFile { version 2.0; format ascii; class %s; object %s; }\n%s" % (cls, obj, body)
+
+
+def write_case(a, extra):
+    wd = a.out
+    if os.path.exists(wd):
+        shutil.rmtree(wd)
+    os.makedirs(wd)
+    maxgrain = 0.002 * max(a.l, 1)
+    gen = [sys.executable, os.path.join(HERE, "make_wurster.py"), "--out", wd, "--max-grain", "%g" % min(maxgrain, 0.01)]
+    p = subprocess.run(gen + SIZES[a.size] + extra, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    sys.stdout.write(p.stdout.decode())
+    if p.returncode != 0:
+        sys.exit(p.returncode)
+    for f in ("in.wurster", "mode.nocg.in", "mode.cg.in", "mode.mcg.in"):
+        shutil.copy(os.path.join(EXAMPLE, f), wd)
+    sysd, cst = os.path.join(wd, "system"), os.path.join(wd, "constant")
+    os.makedirs(sysd, exist_ok=True)
+    dtc = 100 * DT_DEM
+    open(os.path.join(sysd, "controlDict"), "w").write(foam("dictionary", "controlDict", """
+application mcgDEMFoam; startFrom latestTime; startTime 0; stopAt endTime; endTime %g; deltaT %g;
+writeControl runTime; writeInterval %g; purgeWrite 2; writeFormat binary; writePrecision 8;
+timeFormat general; runTimeModifiable false;
+functions
+{
+    dp { type surfaceFieldValue; libs ("libfieldFunctionObjects.so"); regionType patch; name plate2;
+         operation areaAverage; fields (p); writeFields false; writeControl timeStep; writeInterval 50; log false; }
+}
+""" % (a.tend, dtc, a.write)))
+    open(os.path.join(sysd, "fvSchemes"), "w").write(foam("dictionary", "fvSchemes", """
+ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes
+{
+    default none;
+    div(alphaPhi,U) Gauss limitedLinearV 1;
+    div(((voidfraction*nuEff)*dev2(T(grad(U))))) Gauss linear;
+    div(alphaPhi,k) Gauss upwind;
+    div(alphaPhi,epsilon) Gauss upwind;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+"""))
+    open(os.path.join(sysd, "fvSolution"), "w").write(foam("dictionary", "fvSolution", """
+solvers
+{
+    p { solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0.01; }
+    pFinal { $p; relTol 0; }
+    "(U|k|epsilon)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0.1; }
+    "(U|k|epsilon)Final" { $U; relTol 0; }
+}
+PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; momentumPredictor yes; }
+"""))
+    open(os.path.join(sysd, "decomposeParDict"), "w").write(foam("dictionary", "decomposeParDict",
+                                                                 "numberOfSubdomains %d;\nmethod scotch;\n" % a.np))
+    open(os.path.join(cst, "transportProperties"), "w").write(foam("dictionary", "transportProperties",
+        "transportModel Newtonian;\nnu %.6g;   // air: mu %g Pa s\nrho %g;\n" % (AIR_MU / AIR_RHO, AIR_MU, AIR_RHO)))
+    turb = "simulationType RAS;\nRAS { RASModel kEpsilon; turbulence on; printCoeffs on; }\n" if a.turbulence == "kEpsilon" \
+        else "simulationType laminar;\n"
+    open(os.path.join(cst, "turbulenceProperties"), "w").write(foam("dictionary", "turbulenceProperties", turb))
+    open(os.path.join(cst, "g"), "w").write(foam("uniformDimensionedVectorField", "g",
+                                                 "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n"))
+    var = [("mode", a.mode), ("l", a.l), ("lmid", a.lmid), ("lmin", a.lmin), ("law", a.law), ("tw0", a.tw0),
+           ("tw1", a.tw1), ("out", ".")] + [tuple(s.split("=", 1)) for s in a.set]
+    args = " ".join('"-var" "%s" "%s"' % (k, v) for k, v in var)
+    open(os.path.join(cst, "couplingProperties"), "w").write(foam("dictionary", "couplingProperties", """
+liggghtsScript      in.wurster;
+liggghtsArguments   ("-echo" "none" %s);
+dragModel           gidaspow;
+voidFractionModel   porousCube;
+forceModels         (drag pressureGradient);
+momentumCoupling    semiImplicit;
+alphaMin            0.3;
+""" % args))
+    return wd
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    extra = []
+    if "--" in argv:
+        k = argv.index("--")
+        argv, extra = argv[:k], argv[k + 1:]
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--size", choices=sorted(SIZES), default="tiny")
+    p.add_argument("--mode", choices=("nocg", "cg", "mcg"), default="nocg")
+    p.add_argument("--l", type=int, default=1)
+    p.add_argument("--lmid", type=int, default=0)
+    p.add_argument("--lmin", type=int, default=1)
+    p.add_argument("--law", default="sds", choices=("sds", "sds-fric", "l3", "l2"))
+    p.add_argument("--tend", type=float, default=0.8, help="fluid time to run [s]")
+    p.add_argument("--tw0", type=float, default=0.3)
+    p.add_argument("--tw1", type=float, default=0.8)
+    p.add_argument("--write", type=float, default=0.1, help="OpenFOAM write interval [s]")
+    p.add_argument("--turbulence", choices=("kEpsilon", "laminar"), default="kEpsilon")
+    p.add_argument("--np", type=int, default=1)
+    p.add_argument("--set", action="append", default=[], help="VAR=VALUE: another LIGGGHTS -var")
+    p.add_argument("--out")
+    p.add_argument("--no-run", action="store_true")
+    a = p.parse_args(argv)
+    if a.mode == "nocg" and a.l != 1:
+        p.error("--mode nocg takes no --l")
+    if a.out is None:
+        tag = {"nocg": "nocg", "cg": "cg%d" % a.l,
+               "mcg": "mcg%d%s%d" % (a.l, "-%d-" % a.lmid if a.lmid else "-", a.lmin)}[a.mode]
+        a.out = os.path.join(ROOT, "out", "wurster-%s-%s" % (a.size, tag))
+    a.out = os.path.abspath(a.out)
+    wd = write_case(a, extra)
+    if a.no_run:
+        print("run_wurster: case written to %s" % wd)
+        return 0
+    solver = os.environ.get("MCG_DEMFOAM", os.path.join(ROOT, "build", "mcgDEMFoam"))
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env["PWD"] = wd
+    cmd = [solver]
+    if a.np > 1:
+        subprocess.run(["decomposePar", "-force"], cwd=wd, env=env, check=True, stdout=subprocess.DEVNULL)
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(a.np)] + cmd + ["-parallel"]
+    with open(os.path.join(wd, "log.mcgDEMFoam"), "w") as log:
+        rc = subprocess.call(cmd, cwd=wd, env=env, stdout=log, stderr=subprocess.STDOUT)
+    tail = open(os.path.join(wd, "log.mcgDEMFoam")).read().splitlines()
+    shares = [l for l in tail if "time shares" in l]
+    print(shares[-1] if shares else "\n".join(tail[-20:]))
+    print("run_wurster: %s (rc %d)" % (wd, rc))
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())
