@@ -16,8 +16,8 @@ DIR receives
                                                         are primitive walls) and the disk in
                                                         the tube through which the circulating
                                                         mass flow is counted
-  constant/polyMesh/*   a Cartesian mesh of cubes (cell size --cell) that keeps the cells whose
-                        centre lies in the vessel and outside the nozzle; the tube is a zero-
+  constant/polyMesh/*   a Cartesian mesh of cubes (cell size --cell) that keeps the cells that
+                        reach into the vessel (a staircase around it) and lie outside the nozzle; the tube is a zero-
                         thickness wall (baffle) on the faces that cross its mean radius. Cubes
                         aligned with the axes are what the porousCube void fraction needs.
   0/U 0/p               inlets ramped linearly from 0 over --ramp seconds
@@ -277,7 +277,10 @@ def main(argv=None):
     x0 = -R
 
     def keep(x, y, z):
-        return x * x + y * y < R * R and not (abs(x) < 0.5 * h and abs(y) < 0.5 * h and z < zn)
+        # every cell that reaches into the vessel: the CFD domain covers the DEM one (its
+        # staircase wall lies at most one cell outside the vessel wall)
+        dx, dy = max(abs(x) - 0.5 * h, 0.0), max(abs(y) - 0.5 * h, 0.0)
+        return dx * dx + dy * dy < R * R and not (abs(x) < 0.5 * h and abs(y) < 0.5 * h and z < zn)
 
     def baffle(fc, c1, c2):
         r1, r2 = math.hypot(c1[0], c1[1]), math.hypot(c2[0], c2[1])

@@ -49,6 +49,7 @@ mcg_integration_test(mcg.bad_input test_mcg BadInput)
 mcg_integration_test(example.rectangular_hopper test_examples RectangularHopper)
 mcg_integration_test(example.conical_hopper test_examples ConicalHopper)
 mcg_integration_test(mcg.inheritance test_mcg Inheritance)
+mcg_integration_test(mcg.residence test_mcg Residence)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)

@@ -38,7 +38,7 @@ class PackedBed(unittest.TestCase):
     """1 mm spheres on a simple cubic lattice (eps = 1 - pi/6 in every bed cell), 4 mm cells,
     air at superficial velocity U from below, laminar; steady after 0.4 s"""
 
-    def run_bed(self, U, coupling="semiImplicit", vf="porousCube", dt=None):
+    def run_bed(self, U, coupling="semiImplicit", vf="porousCube", dt=None, dp=None):
         edits = {
             "0/U": [(r"uniform \(0 0 0\.1\)", "uniform (0 0 %g)" % U)],
             "constant/couplingProperties": [(r"momentumCoupling\s+\w+;", "momentumCoupling %s;" % coupling),
@@ -47,6 +47,8 @@ class PackedBed(unittest.TestCase):
             edits["system/controlDict"] = [(r"^deltaT\s+\S+;", "deltaT %g;" % dt), (r"^endTime\s+\S+;", "endTime 0.02;"),
                                            (r"^writeInterval\s+\S+;", "writeInterval 0.02;")]
             edits["in.liggghts"] = [(r"^timestep\s+\S+", "timestep %g" % (dt / 2))]
+        if dp:
+            edits["in.liggghts"] = [(r"^variable dp index 0.001", "variable dp index %g" % dp)]
         wd = C.prepare("packed_bed", edits)
         out = C.run(wd)
         t = C.last_time(wd)
@@ -119,6 +121,14 @@ class PackedBed(unittest.TestCase):
                 wd, out, p, a = self.run_bed(0.1, vf=vf)
                 rep = C.coupling_report(out)
                 self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
+        # porousCube with grains larger than a cell (10 mm grains, cube edge 8.1 mm, on 4 mm
+        # cells: a coarse grain on a mesh that is not coarsened with it) spreads over all the
+        # cells it covers, and still conserves the volume (cells inside a cube are solid:
+        # their void fraction is clipped to alphaMin, which the conservation sum does not see)
+        with self.subTest(model="porousCube, grains of 2.5 cells"):
+            wd, out, p, a = self.run_bed(0.1, dp=0.01)
+            rep = C.coupling_report(out)
+            self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
 
 
 def terminal_velocity(rho_p, d, rho, mu, g):

@@ -130,30 +130,27 @@ void porousCubeVoidFraction::share
 ) const
 {
     const scalar a = ::mcg::voidfraction::cube_edge(d);
-    if (a > minCellEdge_)
-    {
-        FatalErrorInFunction
-            << "voidFractionModel porousCube: a particle of diameter " << d
-            << " (cube edge " << a << ") is larger than the smallest cell edge "
-            << minCellEdge_ << exit(FatalError);
-    }
     if (centreCell < 0 && !mesh_.bounds().overlaps(c, sqr(a)))
     {
         return;
     }
+    // the cells the cube touches hold the points of a lattice over it, m + 1 points per edge
+    // at a spacing no larger than the smallest cell edge (m = 1: its eight corners): a cell
+    // that overlaps the cube overlaps it over at least one spacing or holds a cube corner.
+    // Grains larger than a cell (coarse grains on a fine mesh) spread over all of them.
+    const label m = max(label(1), label(std::ceil(a/minCellEdge_ - 1e-9)));
     const double cc[3] = {c.x(), c.y(), c.z()};
-    const std::array<std::array<double, 3>, 8> corners = ::mcg::voidfraction::cube_corners(cc, a);
-    label found[8];
-    label n = 0;
-    for (int k = 0; k < 8; ++k)
+    const scalar lo0 = -0.5*a;
+    const scalar step = a/m;
+    DynamicList<label> found;
+    for (label i = 0; i <= m; ++i)
+    for (label j = 0; j <= m; ++j)
+    for (label k = 0; k <= m; ++k)
     {
-        const label celli =
-            locate(point(corners[k][0], corners[k][1], corners[k][2]), centreCell);
-        if (celli < 0) continue;
-        bool seen = false;
-        for (label q = 0; q < n; ++q) seen = seen || found[q] == celli;
-        if (seen) continue;
-        found[n++] = celli;
+        const point q(c.x() + lo0 + i*step, c.y() + lo0 + j*step, c.z() + lo0 + k*step);
+        const label celli = locate(q, centreCell);
+        if (celli < 0 || found.found(celli)) continue;
+        found.append(celli);
         const boundBox& bb = cellBb_[celli];
         const double lo[3] = {bb.min().x(), bb.min().y(), bb.min().z()};
         const double hi[3] = {bb.max().x(), bb.max().y(), bb.max().z()};

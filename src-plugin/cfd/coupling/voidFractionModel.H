@@ -7,8 +7,9 @@
 
   Each model shares a particle's volume, computed from its actual (possibly shrunk)
   diameter, among cells: weights that sum to one (physics/voidfraction.h).
-  porousCube (the paper's) needs an axis-aligned hexahedral mesh and cells larger than the
-  equal-volume cube; both are checked.
+  porousCube (the paper's) needs an axis-aligned hexahedral mesh (checked); a cube larger
+  than a cell (a coarse grain on a mesh that is not coarsened with it) spreads over every
+  cell it covers.
 \*---------------------------------------------------------------------------*/
 #ifndef mcgVoidFractionModel_H
 #define mcgVoidFractionModel_H

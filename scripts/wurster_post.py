@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""Read back a Wurster coater run (scripts/run_wurster.py): residence time in the spray zone per
+primary particle, circulating mass flow up the tube, entity counts, time shares.
+
+  wurster_post.py CASE_DIR [--tw0 T0 --tw1 T1]        prints one JSON line
+
+- Residence times per primary: each entity of the res.<step>.dump written at the window's end
+  stands for l^3 primaries; its record (mean, mean square of their times) is rebuilt as two
+  halves at mean -+ sd (src-plugin/physics/residence.h: exact after one merge of two equal
+  grains, mean and variance exact always). The mean residence time is the mean over primaries.
+- Circulating mass flow: least-squares slope of the mass counted upward through the disk in
+  the tube against time over the window [tw0, tw1] (fluid time), with the scatter of the
+  slopes of five equal blocks as its uncertainty.
+Stdlib only.
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+
+def slope(ts, ms):
+    n = len(ts)
+    if n < 2:
+        return float("nan")
+    mt, mm = sum(ts) / n, sum(ms) / n
+    stt = sum((t - mt) ** 2 for t in ts)
+    return sum((t - mt) * (m - mm) for t, m in zip(ts, ms)) / stt if stt > 0 else float("nan")
+
+
+def series(case):
+    rows = []
+    for line in open(os.path.join(case, "wurster.txt")):
+        if line.startswith("#") or not line.strip():
+            continue
+        rows.append([float(x) for x in line.split()])
+    return rows
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[k].split()[2:]
+    return cols, [list(map(float, l.split())) for l in lines[k + 1:] if l.strip()]
+
+
+def residence_samples(case):
+    """(times, weights) per primary: two points per entity, l^3 / 2 primaries each"""
+    dumps = sorted(glob.glob(os.path.join(case, "res.*.dump")), key=lambda p: int(re.findall(r"(\d+)", p)[-1]))
+    if not dumps:
+        return None, None
+    cols, rows = read_dump(dumps[-1])
+    il, im, i2 = cols.index("f_cgFactor"), cols.index("f_mcgRes_res[1]"), cols.index("f_mcgRes_res[2]")
+    ts, ws = [], []
+    for r in rows:
+        w = r[il] ** 3
+        m, s = r[im], math.sqrt(max(r[i2] - r[im] ** 2, 0.0))
+        lo, hi = m - s, m + s
+        if lo < 0:
+            hi, lo = hi + lo, 0.0
+        ts += [lo, hi]
+        ws += [0.5 * w, 0.5 * w]
+    return ts, ws
+
+
+def time_shares(case):
+    log = os.path.join(case, "log.mcgDEMFoam")
+    if not os.path.exists(log):
+        return {}
+    last = [l for l in open(log, errors="replace") if "time shares" in l]
+    if not last:
+        return {}
+    m = re.search(r"DEM ([\d.e+-]+)%, CFD ([\d.e+-]+)%, coupling ([\d.e+-]+)% of ([\d.e+-]+) s; (\d+) couplings", last[-1])
+    return dict(dem=float(m.group(1)) / 100, cfd=float(m.group(2)) / 100, coupling=float(m.group(3)) / 100,
+                total_s=float(m.group(4)), couplings=int(m.group(5)))
+
+
+def analyse(case, tw0, tw1):
+    rows = series(case)
+    win = [r for r in rows if tw0 - 1e-9 <= r[0] <= tw1 + 1e-9]
+    out = dict(case=case, t_end=rows[-1][0] if rows else 0.0)
+    if len(win) >= 10:
+        ts, ms = [r[0] for r in win], [r[1] for r in win]
+        out["circulation_kg_s"] = slope(ts, ms)
+        nb = len(win) // 5
+        blocks = [slope(ts[k * nb:(k + 1) * nb], ms[k * nb:(k + 1) * nb]) for k in range(5)]
+        mb = sum(blocks) / 5
+        out["circulation_err"] = math.sqrt(sum((b - mb) ** 2 for b in blocks) / 4) / math.sqrt(5)
+        out["entities_mean"] = sum(r[2] for r in win) / len(win)
+        out["primaries"] = win[-1][3]
+        out["mean_residence_fix_s"] = win[-1][4]
+    ts, ws = residence_samples(case)
+    if ts is not None and out.get("t_end", 0) >= tw1 - 1e-6:
+        W = sum(ws)
+        out["mean_residence_s"] = sum(t * w for t, w in zip(ts, ws)) / W
+        out["fraction_zero"] = sum(w for t, w in zip(ts, ws) if t <= 0) / W
+        edges = [0.002 * k for k in range(41)]
+        hist = [0.0] * 40
+        for t, w in zip(ts, ws):
+            if t > 0:
+                hist[min(int(t / 0.002), 39)] += w / W
+        out["rtd_bin_s"] = 0.002
+        out["rtd"] = hist
+    out.update(time_shares(case))
+    return out
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("case")
+    p.add_argument("--tw0", type=float, default=0.3)
+    p.add_argument("--tw1", type=float, default=0.8)
+    a = p.parse_args(argv)
+    print(json.dumps(analyse(a.case, a.tw0, a.tw1)))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

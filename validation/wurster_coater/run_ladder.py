@@ -1,0 +1,320 @@
+#!/usr/bin/env python3
+"""The Wurster coater ladder (Brandt et al. 2024, section 6) on the reduced geometry.
+
+  run_ladder.py run [--only NAME ...] [--jobs 2] [--tend T --tw0 T0 --tw1 T1] [--size tiny]
+  run_ladder.py collect            results.csv + figures from runs/<name>/ (what has finished)
+
+Variants: no CG (the reference); CG l = 2, 4, 6; MCG 2/1, 4/2/1, 4/2, 6/3 with SDS scaling; the
+contact-scaling study for MCG 4/2 (SDS-fric, l3, l2); the zone-placement study for MCG 4/2
+(refinement cylinder radius and height; distance of its boundary upstream of the gap, in gap
+sizes). Each variant is one mcgDEMFoam run (scripts/run_wurster.py) on one core; --jobs runs
+that many at once (the timings then all come from runs that shared the machine alike).
+
+Measured per run (scripts/wurster_post.py): the mean residence time per primary in the spray
+zone over the window, its distribution, the circulating mass flow up the tube over the window,
+the mean entity count, DEM / CFD / coupling wall time. delta = (x - x_ref) / x_ref against the
+no-CG run; t_norm = wall time / the reference's (DEM part and whole DEM-CFD run).
+Figures (PNG, committed with results.csv): snapshots.png (Fig. 11), rtd.png (Fig. 13),
+deviation.png (Fig. 14), laws.png (Fig. 15), placement.png (Fig. 17), cost.png (Fig. 18),
+accuracy_cost.png.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import wurster_post as WP  # noqa: E402
+
+GAP = 0.01
+
+
+class V:
+    def __init__(self, name, label, mode, l=1, lmid=0, lmin=1, law="sds", sets=(), group="main",
+                 paper_res=None, paper_circ=None, paper_tdem=None, paper_n=None, zone=None):
+        self.name, self.label, self.mode, self.l, self.lmid, self.lmin, self.law = name, label, mode, l, lmid, lmin, law
+        self.sets, self.group = list(sets), group
+        self.paper_res, self.paper_circ, self.paper_tdem, self.paper_n = paper_res, paper_circ, paper_tdem, paper_n
+        self.zone = zone  # (refinement radius, height) for the placement study
+
+
+def variants(size):
+    # tiny: vessel radius 0.025, tube outer radius 0.012, fill 0.045, refinement cylinder
+    # (whole vessel) 0.045 high by default (3.5 gaps above the gap), coarsening above it + 2 coarse grains
+    R = 0.025
+    vs = [
+        V("nocg", "no CG", "nocg"),
+        V("cg2", "CG 2", "cg", 2),
+        V("cg4", "CG 4", "cg", 4),
+        V("cg6", "CG 6", "cg", 6),
+        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41),
+        V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36),
+        V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05),
+        V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017),
+    ]
+    for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
+        vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc))
+    for k, (rz, hz) in enumerate(((R, 0.03), (R, 0.02), (0.018, 0.045), (0.018, 0.025))):
+        vs.append(V("mcg4-2-z%d" % (k + 1), "MCG 4/2 zone r %.3g h %.3g" % (rz, hz), "mcg", 4, 0, 2,
+                    sets=["refr=%g" % rz, "refh=%g" % hz], group="placement", zone=(rz, hz)))
+    return vs
+
+
+def zone_distance(rz, hz, ro=0.012):
+    """distance of the refinement zone's boundary upstream of the gap (z < GAP under the tube
+    of outer radius ro), in gap sizes: down the annulus (hz - GAP) or, for a cylinder narrower
+    than the vessel, inward (rz - ro)"""
+    d = hz - GAP
+    if rz < 0.025 - 1e-9:
+        d = min(d, rz - ro)
+    return d / GAP
+
+
+def run_variant(v, a):
+    out = os.path.join(HERE, "runs", v.name)
+    cmd = [sys.executable, os.path.join(ROOT, "scripts", "run_wurster.py"), "--size", a.size, "--mode", v.mode,
+           "--l", str(v.l), "--lmid", str(v.lmid), "--lmin", str(v.lmin), "--law", v.law, "--tend", str(a.tend),
+           "--tw0", str(a.tw0), "--tw1", str(a.tw1), "--out", out]
+    for s in v.sets:
+        cmd += ["--set", s]
+    t0 = time.time()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    return p, t0, out, cmd
+
+
+def git_revision():
+    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, stdout=subprocess.PIPE).stdout.decode().strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                           stdout=subprocess.PIPE).stdout.decode().strip()
+    return rev + ("+uncommitted" if dirty else "")
+
+
+def cmd_run(a):
+    todo = [v for v in variants(a.size) if not a.only or v.name in a.only]
+    running = []
+    rev = git_revision()
+    while todo or running:
+        while todo and len(running) < a.jobs:
+            v = todo.pop(0)
+            p, t0, out, cmd = run_variant(v, a)
+            running.append((v, p, t0, out, cmd))
+            print("ladder: started %s" % v.name, flush=True)
+        time.sleep(5)
+        for item in list(running):
+            v, p, t0, out, cmd = item
+            if p.poll() is None:
+                continue
+            running.remove(item)
+            wall = time.time() - t0
+            text = p.stdout.read().decode(errors="replace")
+            meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev,
+                        command=" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd),
+                        finished=time.strftime("%Y-%m-%d %H:%M:%S"), tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size)
+            os.makedirs(out, exist_ok=True)
+            json.dump(meta, open(os.path.join(out, "run.json"), "w"), indent=1)
+            print("ladder: %s finished rc %d in %.0f s\n%s" % (v.name, p.returncode, wall, text[-400:]), flush=True)
+
+
+def collect(a):
+    rows = []
+    for v in variants(a.size):
+        d = os.path.join(HERE, "runs", v.name)
+        if not os.path.exists(os.path.join(d, "run.json")):
+            continue
+        meta = json.load(open(os.path.join(d, "run.json")))
+        r = WP.analyse(d, meta["tw0"], meta["tw1"])
+        r.update(meta)
+        r["v"] = v
+        rows.append(r)
+    return rows
+
+
+def write_csv(rows, argv):
+    ref = next((r for r in rows if r["name"] == "nocg"), None)
+    path = os.path.join(HERE, "results.csv")
+    with open(path, "w", newline="") as f:
+        f.write("# Wurster coater ladder (reduced geometry; see README.md). Made by: validation/wurster_coater/"
+                "run_ladder.py %s\n" % " ".join(argv))
+        w = csv.writer(f)
+        w.writerow(["name", "label", "group", "law", "t_reached_s", "mean_residence_ms", "delta_residence",
+                    "paper_delta_residence", "circulation_g_s", "circulation_err_g_s", "delta_circulation",
+                    "paper_delta_circulation", "fraction_never_in_zone", "entities_mean", "n_norm", "paper_n_norm",
+                    "wall_s", "t_norm", "dem_s", "t_dem_norm", "paper_t_dem_norm", "cfd_share", "coupling_share",
+                    "zone_distance_gaps", "revision", "command"])
+        for r in rows:
+            v = r["v"]
+            dem = r.get("dem", float("nan")) * r.get("total_s", float("nan"))
+
+            def rel(key):
+                if ref is None or key not in r or key not in ref or ref[key] == 0:
+                    return float("nan")
+                return (r[key] - ref[key]) / ref[key]
+            refdem = ref.get("dem", float("nan")) * ref.get("total_s", float("nan")) if ref else float("nan")
+            w.writerow([v.name, v.label, v.group, v.law, "%.3f" % r["t_end"],
+                        "%.3f" % (1e3 * r.get("mean_residence_s", float("nan"))), "%.3f" % rel("mean_residence_s"),
+                        v.paper_res if v.paper_res is not None else "",
+                        "%.3f" % (1e3 * r.get("circulation_kg_s", float("nan"))),
+                        "%.3f" % (1e3 * r.get("circulation_err", float("nan"))), "%.3f" % rel("circulation_kg_s"),
+                        v.paper_circ if v.paper_circ is not None else "",
+                        "%.3f" % r.get("fraction_zero", float("nan")), "%.0f" % r.get("entities_mean", float("nan")),
+                        "%.3f" % (r.get("entities_mean", float("nan")) / ref["entities_mean"]) if ref and "entities_mean" in ref else "",
+                        v.paper_n if v.paper_n is not None else "",
+                        "%.0f" % r["wall_s"], "%.3f" % (r["wall_s"] / ref["wall_s"]) if ref else "",
+                        "%.0f" % dem, "%.3f" % (dem / refdem) if ref else "",
+                        v.paper_tdem if v.paper_tdem is not None else "",
+                        "%.3f" % r.get("cfd", float("nan")), "%.3f" % r.get("coupling", float("nan")),
+                        "%.2f" % zone_distance(*v.zone) if v.zone else "", r["revision"], r["command"]])
+    print("wrote %s" % path)
+    return ref
+
+
+def plots(rows, ref):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib not available: no figures (use .venv/bin/python)")
+        return
+    import numpy as np
+
+    def save(fig, name):
+        fig.tight_layout()
+        fig.savefig(os.path.join(HERE, name), dpi=110)
+        plt.close(fig)
+        print("wrote %s" % os.path.join(HERE, name))
+
+    main = [r for r in rows if r["v"].group == "main"]
+
+    def delta(r, key):
+        return (r[key] - ref[key]) / ref[key] if ref and key in r and key in ref else float("nan")
+
+    # snapshots coloured by CG factor (Fig. 11): a slab |y| < 5 mm of the last snapshot
+    import glob
+    import re
+    fig, axes = plt.subplots(1, max(len(main), 1), figsize=(2.0 * max(len(main), 1), 4.2), sharey=True, squeeze=False)
+    for ax, r in zip(axes[0], main):
+        snaps = sorted(glob.glob(os.path.join(r["case"], "snap.*.dump")), key=lambda p: int(re.findall(r"(\d+)", p)[-1]))
+        if snaps:
+            cols, data = WP.read_dump(snaps[-1])
+            ix, iy, iz, il = cols.index("x"), cols.index("y"), cols.index("z"), cols.index("f_cgFactor")
+            sel = [d for d in data if abs(d[iy]) < 0.005]
+            sc = ax.scatter([d[ix] for d in sel], [d[iz] for d in sel], c=[d[il] for d in sel], s=2, cmap="viridis",
+                            vmin=1, vmax=6)
+        ax.set_title(r["v"].label, fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]", fontsize=7)
+        ax.tick_params(labelsize=6)
+    axes[0][0].set_ylabel("z [m]")
+    if main:
+        fig.colorbar(sc, ax=axes[0].tolist(), label="CG factor", shrink=0.6)
+    fig.savefig(os.path.join(HERE, "snapshots.png"), dpi=110)
+    plt.close(fig)
+
+    # residence time distributions (Fig. 13)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    for r in main:
+        if "rtd" in r:
+            t = 1e3 * r["rtd_bin_s"] * (np.arange(len(r["rtd"])) + 0.5)
+            ax.plot(t, r["rtd"], label="%s (zero: %.2f)" % (r["v"].label, r["fraction_zero"]),
+                    lw=2.2 if r["name"] == "nocg" else 1.2, color="k" if r["name"] == "nocg" else None)
+    ax.set_xlabel("residence time in the spray zone over the window [ms]")
+    ax.set_ylabel("fraction of primary particles per 2 ms bin")
+    ax.legend(fontsize=7)
+    save(fig, "rtd.png")
+
+    # deviations (Fig. 14), ours beside the paper's
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    others = [r for r in main if r["name"] != "nocg"]
+    x = np.arange(len(others))
+    for ax, key, pk, title in ((axes[0], "mean_residence_s", "paper_res", "mean residence time"),
+                               (axes[1], "circulation_kg_s", "paper_circ", "circulating mass flow")):
+        ax.bar(x - 0.2, [delta(r, key) for r in others], 0.4, label="this reduced case")
+        ax.bar(x + 0.2, [getattr(r["v"], pk) if getattr(r["v"], pk) is not None else 0 for r in others], 0.4,
+               label="paper (|delta|)", color="0.6")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xticks(x)
+        ax.set_xticklabels([r["v"].label for r in others], rotation=30, fontsize=7)
+        ax.set_ylabel("delta vs no CG")
+        ax.set_title(title)
+        ax.legend(fontsize=7)
+    save(fig, "deviation.png")
+
+    # contact scaling laws for MCG 4/2 (Fig. 15)
+    laws = [r for r in rows if r["name"] == "mcg4-2"] + [r for r in rows if r["v"].group == "laws"]
+    if laws:
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        x = np.arange(len(laws))
+        ax.bar(x - 0.2, [delta(r, "circulation_kg_s") for r in laws], 0.4, label="this reduced case")
+        ax.bar(x + 0.2, [r["v"].paper_circ or 0 for r in laws], 0.4, color="0.6", label="paper (|delta|)")
+        ax.set_xticks(x)
+        ax.set_xticklabels([r["v"].law for r in laws])
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_ylabel("delta circulating mass flow")
+        ax.set_title("MCG 4/2: contact scaling")
+        ax.legend(fontsize=7)
+        save(fig, "laws.png")
+
+    # zone placement (Fig. 17)
+    pl = [r for r in rows if r["v"].group == "placement"]
+    if pl:
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        ax.plot([zone_distance(*r["v"].zone) for r in pl], [delta(r, "circulation_kg_s") for r in pl], "o", label="circulation")
+        ax.plot([zone_distance(*r["v"].zone) for r in pl], [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
+        ax.set_ylabel("delta vs no CG")
+        ax.set_title("MCG 4/2: zone placement")
+        ax.legend(fontsize=7)
+        save(fig, "placement.png")
+
+    # cost (Fig. 18) and accuracy against cost
+    if ref:
+        fig, ax = plt.subplots(figsize=(7, 3.8))
+        x = np.arange(len(others))
+        refdem = ref["dem"] * ref["total_s"]
+        ax.bar(x - 0.27, [r["wall_s"] / ref["wall_s"] for r in others], 0.27, label="DEM-CFD time")
+        ax.bar(x, [r["dem"] * r["total_s"] / refdem for r in others], 0.27, label="DEM time")
+        ax.bar(x + 0.27, [r["entities_mean"] / ref["entities_mean"] for r in others], 0.27, label="entities")
+        ax.set_xticks(x)
+        ax.set_xticklabels([r["v"].label for r in others], rotation=30, fontsize=7)
+        ax.set_ylabel("normalised by no CG")
+        ax.legend(fontsize=7)
+        save(fig, "cost.png")
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for r in [q for q in rows if q["name"] != "nocg"]:
+            dd = max(abs(delta(r, "circulation_kg_s")), abs(delta(r, "mean_residence_s")))
+            ax.plot(r["wall_s"] / ref["wall_s"], dd, "o")
+            ax.annotate(r["v"].label, (r["wall_s"] / ref["wall_s"], dd), fontsize=6)
+        ax.set_xscale("log")
+        ax.set_xlabel("DEM-CFD time / no CG")
+        ax.set_ylabel("max |delta| (residence, circulation)")
+        save(fig, "accuracy_cost.png")
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("what", choices=("run", "collect"))
+    p.add_argument("--only", nargs="*")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--size", default="tiny")
+    p.add_argument("--tend", type=float, default=1.2)
+    p.add_argument("--tw0", type=float, default=0.3)
+    p.add_argument("--tw1", type=float, default=1.2)
+    a = p.parse_args(argv)
+    if a.what == "run":
+        cmd_run(a)
+    rows = collect(a)
+    ref = write_csv(rows, argv)
+    plots(rows, ref)
+
+
+if __name__ == "__main__":
+    main()
