@@ -54,8 +54,12 @@ mcg_integration_test(mcg.residence test_mcg Residence)
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)
   function(mcg_cfd_test name cls)
+    set(module test_cfd)
+    if(ARGC GREATER 2)
+      set(module ${ARGV2})
+    endif()
     add_test(NAME ${name}
-             COMMAND ${Python3_EXECUTABLE} -m unittest -v test_cfd.${cls}
+             COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}.${cls}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cfd)
     set_tests_properties(${name} PROPERTIES
                          ENVIRONMENT "MCG_DEMFOAM=$<TARGET_FILE:mcgDEMFoam>;WM_PROJECT_DIR=/usr/share/openfoam;PYTHONDONTWRITEBYTECODE=1"
@@ -66,4 +70,6 @@ if(MCG_HAVE_CFD)
   mcg_cfd_test(cfd.fluidised_bed FluidisedBed)
   mcg_cfd_test(cfd.leaving_the_mesh LeavingTheMesh)
   mcg_cfd_test(cfd.bad_input BadInput)
+  mcg_cfd_test(example.wurster_generator Generator test_wurster)
+  mcg_cfd_test(example.wurster_short_run ShortRun test_wurster)
 endif()

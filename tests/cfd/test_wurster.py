@@ -1,0 +1,107 @@
+"""The Wurster coater example: its generator (scripts/make_wurster.py) refuses bad geometry and
+writes a closed, consistent mesh; a short MCG run (scripts/run_wurster.py) keeps every primary,
+refines and coarsens in its zones, counts spray-zone residence per primary and reports its
+time shares."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+GEN = os.path.join(ROOT, "scripts", "make_wurster.py")
+RUN = os.path.join(ROOT, "scripts", "run_wurster.py")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import wurster_post as WP  # noqa: E402
+
+
+def generate(*args):
+    out = tempfile.mkdtemp(prefix="mcgwurster-")
+    p = subprocess.run([sys.executable, GEN, "--out", out] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    return out, p.returncode, p.stdout.decode()
+
+
+def read_list(path):
+    text = open(path).read()
+    body = text[text.index("\n(", text.index("}")) + 2:text.rindex(")")]
+    return body.split("\n")
+
+
+class Generator(unittest.TestCase):
+    def test_bad_geometry_is_refused(self):
+        for args, msg in (
+                (["--gap", "0.01", "--max-grain", "0.012"], "tube gap 0.01 m is smaller than the largest grain 0.012"),
+                (["--refine-zone", "0.12", "0.1"], "refinement zone 0.12 x 0.1 (diameter x height) lies outside the vessel"),
+                (["--spray-length", "0.2"], "spray zone"),
+                (["--plate-zones", "0.015:11,0.021:0.9,0.035:0.45"], "do not tile the plate: the last outer radius 0.035 must equal the vessel radius 0.04"),
+                (["--plate-zones", "0.015:11,0.012:0.9,0.04:0.45"], "increasing outer radii"),
+                (["--plate-zones", "0.015:11,0.04"], "is not RADIUS:VELOCITY"),
+                (["--tube-inner", "0.036"], "tube inner 0.036 < tube outer 0.034"),
+                (["--tube-length", "0.3"], "must end inside the vessel height")):
+            out, rc, text = generate(*args)
+            self.assertNotEqual(rc, 0, args)
+            self.assertIn(msg, text, args)
+            shutil.rmtree(out)
+
+    def test_mesh_is_closed_and_patches_complete(self):
+        # the ladder's case as scripts/run_wurster.py writes it (generator + solver dictionaries)
+        out = tempfile.mkdtemp(prefix="mcgwurster-")
+        p = subprocess.run([sys.executable, RUN, "--size", "tiny", "--no-run", "--out", out], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT)
+        self.assertEqual(p.returncode, 0, p.stdout.decode())
+        pm = os.path.join(out, "constant", "polyMesh")
+        faces = [l for l in read_list(os.path.join(pm, "faces")) if l.strip()]
+        owner = [int(x) for x in read_list(os.path.join(pm, "owner")) if x.strip()]
+        neigh = [int(x) for x in read_list(os.path.join(pm, "neighbour")) if x.strip()]
+        self.assertEqual(len(faces), len(owner))
+        ncell = max(owner) + 1
+        count = [0] * ncell
+        for c in owner + neigh:
+            count[c] += 1
+        self.assertEqual(set(count), {6}, "every cube has six faces")
+        self.assertTrue(all(o < n for o, n in zip(owner, neigh)), "owner < neighbour on internal faces")
+        self.assertEqual([o for o, _ in sorted(zip(owner, neigh))], owner[:len(neigh)], "upper-triangular order")
+        bnd = open(os.path.join(pm, "boundary")).read()
+        for patch in ("plate0", "plate1", "plate2", "nozzle", "outlet", "walls", "tube"):
+            self.assertIn(patch, bnd)
+        geo = open(os.path.join(out, "wurster_geometry.in")).read()
+        for v in ("w_spray_r", "w_refine_h", "w_count_z", "w_tube_z0"):
+            self.assertIn(v, geo)
+        if shutil.which("checkMesh"):
+            env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"), PWD=out)
+            p = subprocess.run(["checkMesh"], cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
+            self.assertIn("Mesh OK", p.stdout.decode(), p.stdout.decode()[-2000:])
+        shutil.rmtree(out)
+
+
+class ShortRun(unittest.TestCase):
+    def test_mcg_4_2_1_keeps_primaries_and_counts_residence(self):
+        out = tempfile.mkdtemp(prefix="mcgwurster-run-")
+        p = subprocess.run([sys.executable, RUN, "--size", "tiny", "--mode", "mcg", "--l", "4", "--lmid", "2",
+                            "--lmin", "1", "--tend", "0.02", "--tw0", "0.005", "--tw1", "0.02", "--set", "tsettle=0.02",
+                            "--out", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=1500)
+        text = p.stdout.decode()
+        self.assertEqual(p.returncode, 0, text[-3000:])
+        log = open(os.path.join(out, "log.mcgDEMFoam")).read()
+        self.assertNotIn("FOAM FATAL", log)
+        self.assertNotIn("ERROR", log)
+        rows = WP.series(out)
+        prim = {r[3] for r in rows}
+        self.assertEqual(len(prim), 1, "primaries represented change: %s" % sorted(prim))
+        self.assertGreater(len({r[2] for r in rows}), 1, "no refinement or coarsening happened")
+        self.assertIn("refinements", open(os.path.join(out, "log.liggghts")).read())
+        r = WP.analyse(out, 0.005, 0.02)
+        self.assertGreater(r["mean_residence_s"], 0.0)
+        # the fix's running mean equals the dump's per-primary mean at the window's end
+        self.assertAlmostEqual(r["mean_residence_s"] / r["mean_residence_fix_s"], 1.0, places=6)
+        self.assertLess(r["mean_residence_s"], 0.015 + 1e-12)
+        for k in ("dem", "cfd", "coupling"):
+            self.assertGreater(r[k], 0.0)
+        shutil.rmtree(out)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
