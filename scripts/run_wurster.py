@@ -4,13 +4,23 @@
   run_wurster.py --size tiny|small|paper --mode nocg|cg|mcg [--l L --lmid M --lmin F]
                  [--law sds] [--tend T] [--tw0 T0 --tw1 T1] [--out DIR] [--np N] [--no-run]
                  [--set VAR=VALUE ...] [-- extra make_wurster.py arguments]
+  run_wurster.py --continue --out DIR [--tend T]     continue a run from its last checkpoint
 
 The case folder (default out/wurster-<size>-<mode>...) receives the mesh, fields and DEM walls
 from scripts/make_wurster.py, the solver dictionaries, the LIGGGHTS input of the example and
 constant/couplingProperties, which passes the -var settings to LIGGGHTS. Results land in the
 case folder: wurster.txt (time series), res.*.dump (residence records at the window's end),
 snap.*.dump, log.mcgDEMFoam (time shares). scripts/wurster_post.py reads them.
+
+Checkpoints: OpenFOAM writes its fields every --write seconds (0.1) and LIGGGHTS a restart
+file every 0.1 s of simulated time (restart/wurster.<step>.restart). --continue restarts both
+from the latest OpenFOAM time that has its LIGGGHTS restart: the rows of wurster.txt after it
+are dropped, the mass counted up the tube so far is carried on, and the run goes on to --tend
+(the new end time, or the old one). Each continuation appends to log.mcgDEMFoam and records
+its wall time in continuations.txt.
 """
+import glob
+import re
 import argparse
 import os
 import shutil
@@ -107,7 +117,9 @@ PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; momentum
     open(os.path.join(cst, "g"), "w").write(foam("uniformDimensionedVectorField", "g",
                                                  "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n"))
     var = [("mode", a.mode), ("l", a.l), ("lmid", a.lmid), ("lmin", a.lmin), ("law", a.law), ("tw0", a.tw0),
-           ("tw1", a.tw1), ("out", ".")] + [tuple(s.split("=", 1)) for s in a.set]
+           ("tw1", a.tw1), ("out", "."), ("tsettle", a.tsettle)]
+    sets = [tuple(s.split("=", 1)) for s in a.set]
+    var = [(k, v) for k, v in var if k not in dict(sets)] + sets  # --set overrides
     args = " ".join('"-var" "%s" "%s"' % (k, v) for k, v in var)
     open(os.path.join(cst, "couplingProperties"), "w").write(foam("dictionary", "couplingProperties", """
 liggghtsScript      in.wurster;
@@ -119,6 +131,87 @@ momentumCoupling    semiImplicit;
 alphaMin            0.3;
 """ % args))
     return wd
+
+
+def latest_checkpoint(wd, tsettle):
+    """the latest OpenFOAM time folder whose LIGGGHTS restart exists: (time name, restart file)"""
+    times = []
+    for d in os.listdir(wd):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if t > 0 and os.path.isdir(os.path.join(wd, d)):
+            times.append((t, d))
+    for t, d in sorted(times, reverse=True):
+        step = int(round((tsettle + t) / DT_DEM))
+        f = os.path.join(wd, "restart", "wurster.%d.restart" % step)
+        if os.path.exists(f):
+            return t, d, f
+    return None
+
+
+def continue_run(a):
+    wd = os.path.abspath(a.out) if a.out else None
+    if not wd or not os.path.exists(os.path.join(wd, "constant", "couplingProperties")):
+        sys.exit("run_wurster: --continue needs --out, the folder of an earlier run")
+    cp = os.path.join(wd, "constant", "couplingProperties")
+    text = open(cp).read()
+    m = re.search(r'"-var" "tsettle" "([^"]+)"', text)
+    tsettle = float(m.group(1)) if m else 0.2
+    found = latest_checkpoint(wd, tsettle)
+    if not found:
+        sys.exit("run_wurster: no OpenFOAM time folder in %s has its LIGGGHTS restart (restart/wurster.<step>.restart)" % wd)
+    t, tname, rfile = found
+    # the series after the checkpoint will be written again
+    series = os.path.join(wd, "wurster.txt")
+    rows = open(series).read().splitlines()
+    keep = [r for r in rows if r.startswith("#") or not r.strip() or float(r.split()[0]) <= t + 1e-9]
+    open(series, "w").write("\n".join(keep) + "\n")
+    last = [r for r in keep if r.strip() and not r.startswith("#")]
+    mup0 = float(last[-1].split()[1]) if last else 0.0
+    for k in ("cont", "restartfile", "mup0"):
+        text = re.sub(r' "-var" "%s" "[^"]*"' % k, "", text)
+    extra = ' "-var" "cont" "1" "-var" "restartfile" "%s" "-var" "mup0" "%.12g"' % (rfile, mup0)
+    text = re.sub(r'(liggghtsArguments\s*\([^)]*)\)', lambda mm: mm.group(1) + extra + ")", text)
+    open(cp, "w").write(text)
+    # later OpenFOAM times (written after the checkpoint without a restart) are removed
+    for d in os.listdir(wd):
+        try:
+            if float(d) > t + 1e-12:
+                shutil.rmtree(os.path.join(wd, d))
+        except ValueError:
+            pass
+    cd = os.path.join(wd, "system", "controlDict")
+    c = open(cd).read()
+    if a.tend:
+        c = re.sub(r"endTime [^;]+;", "endTime %g;" % a.tend, c)
+    open(cd, "w").write(c)
+    print("run_wurster: continuing %s from t = %s (%s), mass up the tube so far %.6g kg" % (wd, tname, os.path.basename(rfile), mup0))
+    return solve(wd, a.np, append=True)
+
+
+def solve(wd, np_, append=False):
+    solver = os.environ.get("MCG_DEMFOAM", os.path.join(ROOT, "build", "mcgDEMFoam"))
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env["PWD"] = wd
+    cmd = [solver]
+    if np_ > 1:
+        subprocess.run(["decomposePar", "-force"], cwd=wd, env=env, check=True, stdout=subprocess.DEVNULL)
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_)] + cmd + ["-parallel"]
+    import time
+    t0 = time.time()
+    with open(os.path.join(wd, "log.mcgDEMFoam"), "a" if append else "w") as log:
+        rc = subprocess.call(cmd, cwd=wd, env=env, stdout=log, stderr=subprocess.STDOUT)
+    wall = time.time() - t0
+    with open(os.path.join(wd, "continuations.txt"), "a" if append else "w") as f:
+        f.write("%s %.1f s rc %d\n" % ("continuation" if append else "first run", wall, rc))
+    tail = open(os.path.join(wd, "log.mcgDEMFoam")).read().splitlines()
+    shares = [l for l in tail if "time shares" in l]
+    print(shares[-1] if shares else "\n".join(tail[-20:]))
+    print("run_wurster: %s (rc %d)" % (wd, rc))
+    return rc
 
 
 def main(argv=None):
@@ -134,7 +227,8 @@ def main(argv=None):
     p.add_argument("--lmid", type=int, default=0)
     p.add_argument("--lmin", type=int, default=1)
     p.add_argument("--law", default="sds", choices=("sds", "sds-fric", "l3", "l2"))
-    p.add_argument("--tend", type=float, default=0.8, help="fluid time to run [s]")
+    p.add_argument("--tend", type=float, default=None, help="fluid time to run [s] (default 0.8)")
+    p.add_argument("--tsettle", type=float, default=0.2, help="DEM-only pour before the fluid starts [s]; a multiple of 0.1 s keeps the checkpoints on OpenFOAM's write times (--continue needs that)")
     p.add_argument("--tw0", type=float, default=0.3)
     p.add_argument("--tw1", type=float, default=0.8)
     p.add_argument("--write", type=float, default=0.1, help="OpenFOAM write interval [s]")
@@ -143,7 +237,14 @@ def main(argv=None):
     p.add_argument("--set", action="append", default=[], help="VAR=VALUE: another LIGGGHTS -var")
     p.add_argument("--out")
     p.add_argument("--no-run", action="store_true")
+    p.add_argument("--continue", dest="cont", action="store_true", help="continue the run in --out")
     a = p.parse_args(argv)
+    if a.cont:
+        return continue_run(a)
+    if a.tend is None:
+        a.tend = 0.8
+    if a.tsettle <= 0:
+        p.error("--tsettle must be > 0")
     if a.mode == "nocg" and a.l != 1:
         p.error("--mode nocg takes no --l")
     if a.out is None:
@@ -155,21 +256,7 @@ def main(argv=None):
     if a.no_run:
         print("run_wurster: case written to %s" % wd)
         return 0
-    solver = os.environ.get("MCG_DEMFOAM", os.path.join(ROOT, "build", "mcgDEMFoam"))
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    env["PWD"] = wd
-    cmd = [solver]
-    if a.np > 1:
-        subprocess.run(["decomposePar", "-force"], cwd=wd, env=env, check=True, stdout=subprocess.DEVNULL)
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(a.np)] + cmd + ["-parallel"]
-    with open(os.path.join(wd, "log.mcgDEMFoam"), "w") as log:
-        rc = subprocess.call(cmd, cwd=wd, env=env, stdout=log, stderr=subprocess.STDOUT)
-    tail = open(os.path.join(wd, "log.mcgDEMFoam")).read().splitlines()
-    shares = [l for l in tail if "time shares" in l]
-    print(shares[-1] if shares else "\n".join(tail[-20:]))
-    print("run_wurster: %s (rc %d)" % (wd, rc))
-    return rc
+    return solve(wd, a.np)
 
 
 if __name__ == "__main__":

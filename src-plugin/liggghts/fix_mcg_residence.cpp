@@ -102,8 +102,9 @@ void FixMcgResidence::end_of_step()
 {
   sums_step_ = -1;
   const double dt = update->dt;
-  // the step that just ended covered [t - dt, t)
-  const double t = update->get_cur_time() - dt;
+  // the step that just ended covered [t - dt, t); simulation time as step x timestep, which
+  // a restart restores (LIGGGHTS' accumulated time is not in its restart files)
+  const double t = (update->ntimestep - 1) * dt;
   if (t < t0_ - 0.5 * dt || t >= t1_ - 0.5 * dt) return;
   double **rec = fix_rec_->array_atom;
   double **x = atom->x;

@@ -3,7 +3,8 @@
 
    fix ID group mcg/residence region R start t0 end t1
 
-   Every step in [t0, t1) (simulation time) an entity of the group whose centre lies in region
+   Every step in [t0, t1) (simulation time, step x timestep: a run with a constant step, which
+   a restart continues) an entity of the group whose centre lies in region
    R adds dt to its record, a per-atom property 'mcgRes_ID' of two columns: the mean and the
    mean square of the residence times of the primary particles it represents (see
    src-plugin/physics/residence.h). Refinement children copy it, merged grains take the

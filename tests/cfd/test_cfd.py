@@ -210,16 +210,20 @@ class FluidisedBed(unittest.TestCase):
             print("l=%d: plateau %.2f Pa, buoyant weight / area %.2f Pa (ratio %.4f); U_mf %.3f m/s measured, "
                   "%.3f m/s by Ergun at the initial eps %.3f" % (l, r["plateau"], r["weight"], r["plateau"] / r["weight"],
                                                                r["umf"], r["umf_ergun"], r["eps0"]))
-            # KNOWN GAP: the plateau is 0.85 of the buoyant weight per area here, where the issue
-            # asks for 3 %; the missing share is most likely carried by the distributor plate
-            # (a DEM wall) under the lowest layer. Bounded so that a broken drag or pressure
-            # force (a factor, not a few per cent) fails.
-            self.assertGreater(r["plateau"] / r["weight"], 0.8)
+            # KNOWN GAP: the plateau is 0.93 of the buoyant weight per area here (0.85 before the
+            # drag took the superficial-flux velocity), where the issue asks for 3 %: the grains
+            # in the bed-surface cells get 0.35-0.76 of their weight from the fluid (measured per
+            # layer), and the plate carries the difference. Bounded so that a broken drag or
+            # pressure force (a factor, not a few per cent) fails.
+            self.assertGreater(r["plateau"] / r["weight"], 0.9)
             self.assertLess(r["plateau"] / r["weight"], 1.03)
+            # the measured minimum fluidisation velocity (fixed-bed fit meets the plateau) against
+            # Ergun's at the bed's own porosity (measured 0.995 and 1.002)
+            self.assertLess(abs(r["umf"] / r["umf_ergun"] - 1), 0.03)
         # CG equivalence: the l = 2 bed (volume-based drag scaling) behaves as the l = 1 bed.
         # Its grains (2 mm, ten across the column) pack looser (eps 0.426 against 0.411 here),
         # which by Ergun alone moves U_mf by 9 %: compare U_mf relative to Ergun's prediction at
-        # each bed's own porosity (measured 1.092 and 1.100)
+        # each bed's own porosity (measured 1.0068)
         self.assertLess(abs(r2["plateau"] / r1["plateau"] - 1), 0.03)
         print("U_mf l=2 / l=1: %.4f direct, %.4f relative to Ergun at each porosity"
               % (r2["umf"] / r1["umf"], (r2["umf"] / r2["umf_ergun"]) / (r1["umf"] / r1["umf_ergun"])))

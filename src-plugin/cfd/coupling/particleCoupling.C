@@ -33,6 +33,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     pressureForce_(false),
     implicit_(true),
     superficialSlip_(true),
+    trilinear_(false),
     alphaMin_(dict_.getOrDefault<scalar>("alphaMin", 0.3)),
     nDem_(0),
     nOutside_(0),
@@ -71,6 +72,48 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
         FatalIOErrorInFunction(dict_)
             << "slipVelocity '" << slip << "' unknown (known: superficial cell)"
             << exit(FatalIOError);
+    }
+    const word interp(dict_.getOrDefault<word>("interpolation", "cell"));
+    if (interp == "trilinear") trilinear_ = true;
+    else if (interp != "cell")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interpolation '" << interp << "' unknown (known: cell trilinear)"
+            << exit(FatalIOError);
+    }
+    if (trilinear_)
+    {
+        // neighbours by direction; the mesh must be made of axis-aligned hexahedra
+        const pointField& pts = mesh_.points();
+        forAll(mesh_.cells(), celli)
+        {
+            const boundBox bb(pts, mesh_.cellPoints()[celli], false);
+            const vector sp = bb.span();
+            if
+            (
+                mesh_.cells()[celli].size() != 6
+             || mag(sp.x()*sp.y()*sp.z() - mesh_.V()[celli]) > 1e-9*mesh_.V()[celli]
+            )
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "interpolation trilinear needs an axis-aligned hexahedral mesh; cell "
+                    << celli << " at " << mesh_.C()[celli] << " is not one (use 'cell')"
+                    << exit(FatalIOError);
+            }
+        }
+        nb_.setSize(mesh_.nCells());
+        forAll(nb_, c) nb_[c] = -1;
+        const labelUList& own = mesh_.owner();
+        const labelUList& nei = mesh_.neighbour();
+        const vectorField& Sf = mesh_.Sf();
+        forAll(nei, f)
+        {
+            const vector& s = Sf[f];
+            const direction d = mag(s.x()) >= max(mag(s.y()), mag(s.z())) ? 0 : (mag(s.y()) >= mag(s.z()) ? 1 : 2);
+            const bool up = s[d] > 0;   // the neighbour lies on the +d side of the owner
+            nb_[own[f]][2*d + (up ? 1 : 0)] = nei[f];
+            nb_[nei[f]][2*d + (up ? 0 : 1)] = own[f];
+        }
     }
     if (alphaMin_ <= 0 || alphaMin_ >= 1)
     {
@@ -119,6 +162,35 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
 particleCoupling::~particleCoupling()
 {
     dem_.reset();
+}
+
+
+template<class Type>
+Type particleCoupling::interpolate(const UList<Type>& f, label c, const point& x) const
+{
+    const vectorField& C = mesh_.C();
+    int side[3];
+    scalar t[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        side[d] = x[d] >= C[c][d] ? 1 : 0;
+        const label q = nb_[c][2*d + side[d]];
+        t[d] = q < 0 ? 0 : min(scalar(1), mag(x[d] - C[c][d])/max(mag(C[q][d] - C[c][d]), VSMALL));
+    }
+    auto step = [&](label q, direction d) { const label r = nb_[q][2*d + side[d]]; return r < 0 ? q : r; };
+    Type sum(Zero);
+    for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+    for (int e = 0; e < 2; ++e)
+    {
+        label q = c;
+        if (a) q = step(q, 0);
+        if (b) q = step(q, 1);
+        if (e) q = step(q, 2);
+        const scalar w = (a ? t[0] : 1 - t[0])*(b ? t[1] : 1 - t[1])*(e ? t[2] : 1 - t[2]);
+        sum += w*f[q];
+    }
+    return sum;
 }
 
 
@@ -261,15 +333,26 @@ void particleCoupling::evolve
         vector F(Zero);
         if (dragForce_)
         {
-            const vector ur(Uf[c] - v);
-            const scalar K = drag_->K(P_.vol[k], P_.dp[k], alpha[c], rho, mu, mag(ur));
+            // 'trilinear': eps and the fluid velocity at the particle's position, between the
+            // cell centres (the bed surface: a particle low in a half-filled cell sees the
+            // denser cell below it)
+            const point xp(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
+            const vector Up(trilinear_ ? interpolate(Uf.primitiveField(), c, xp) : Uf[c]);
+            const scalar ap
+            (
+                trilinear_ ? max(alphaMin_, min(scalar(1), interpolate(alpha.primitiveField(), c, xp))) : alpha[c]
+            );
+            const vector ur(Up - v);
+            const scalar K = drag_->K(P_.vol[k], P_.dp[k], ap, rho, mu, mag(ur));
             const vector Fd(K*ur);
             F += Fd;
             sumDrag += Fd;
             if (implicit_)
             {
                 Ksl[c] += K/(rho*V[c]);
-                Us[c] += K*v/(rho*V[c]);
+                // the shift U - Up makes the fluid's implicit source, -Ksl (U - Us), equal to
+                // minus this drag in a steady state
+                Us[c] += K*(v + U[c] - Up)/(rho*V[c]);
             }
             else
             {
@@ -281,7 +364,7 @@ void particleCoupling::evolve
     }
     forAll(Ksl, c)
     {
-        if (Ksl[c] > 0) Us[c] = Us[c]/Ksl[c] + (U[c] - Uf[c]);
+        if (Ksl[c] > 0) Us[c] /= Ksl[c];
     }
     Ksl.correctBoundaryConditions();
     Us.correctBoundaryConditions();

@@ -44,6 +44,8 @@ class particleCoupling
     bool pressureForce_;
     bool implicit_;
     bool superficialSlip_;  // slip from the superficial face fluxes (see evolve)
+    bool trilinear_;        // eps and fluid velocity interpolated to the particle (see evolve)
+    List<FixedList<label, 6>> nb_;  // trilinear: neighbour cell in -x +x -y +y -z +z (-1: none)
     scalar alphaMin_;
     label nDem_;
     std::unique_ptr<::mcg::cfd::LiggghtsBridge> dem_;
@@ -58,6 +60,11 @@ class particleCoupling
     scalar particleVolume_; // sum of the located particles' actual volumes
     scalar tDem_, tCfd_, tCouple_;
     label nCouplings_;
+
+    //- trilinear interpolation between cell centres of an axis-aligned hexahedral mesh; a
+    //  missing neighbour (boundary, processor boundary) repeats the cell's own value
+    template<class Type>
+    Type interpolate(const UList<Type>& f, label c, const point& x) const;
 
 public:
     explicit particleCoupling(const fvMesh& mesh);
