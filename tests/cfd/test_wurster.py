@@ -103,5 +103,40 @@ class ShortRun(unittest.TestCase):
         shutil.rmtree(out)
 
 
+class Continue(unittest.TestCase):
+    def test_checkpoint_and_continue(self):
+        """a run stopped after 0.12 s continues from its 0.1 s checkpoint (OpenFOAM fields +
+        LIGGGHTS restart): the series goes on without a gap or a repeat, every primary is kept,
+        the mass counted up the tube and the residence records carry over"""
+        out = tempfile.mkdtemp(prefix="mcgwurster-cont-")
+        base = [sys.executable, RUN, "--size", "tiny", "--mode", "cg", "--l", "4", "--tsettle", "0.1",
+                "--tw0", "0.02", "--tw1", "0.3", "--out", out]
+        p = subprocess.run(base + ["--tend", "0.12"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=1500)
+        self.assertEqual(p.returncode, 0, p.stdout.decode()[-3000:])
+        self.assertTrue(os.path.exists(os.path.join(out, "restart", "wurster.100000.restart")))
+        before = WP.series(out)
+        p = subprocess.run([sys.executable, RUN, "--continue", "--out", out, "--tend", "0.16"], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, timeout=1500)
+        text = p.stdout.decode()
+        self.assertEqual(p.returncode, 0, text[-3000:])
+        self.assertIn("continuing", text)
+        self.assertIn("from t = 0.1 ", text)
+        rows = WP.series(out)
+        t = [r[0] for r in rows]
+        steps = [b - a for a, b in zip(t, t[1:])]
+        self.assertAlmostEqual(t[-1], 0.16, places=6)
+        self.assertLess(max(steps), 0.0011)        # no gap
+        self.assertGreater(min(steps), 0.0009)     # no repeat
+        self.assertEqual(len({r[3] for r in rows}), 1, "primaries changed")
+        mass = [r[1] for r in rows]
+        self.assertTrue(all(b >= a for a, b in zip(mass, mass[1:])), "counted mass went down")
+        res = [r[4] for r in rows]
+        self.assertTrue(all(b >= a - 1e-15 for a, b in zip(res, res[1:])), "residence records went down")
+        # the rows up to the checkpoint are those of the first run
+        kept = [r for r in before if r[0] <= 0.1 + 1e-9]
+        self.assertEqual(rows[:len(kept)], kept)
+        shutil.rmtree(out)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
