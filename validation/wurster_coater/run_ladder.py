@@ -45,8 +45,10 @@ class V:
 
 
 def variants(size):
-    # tiny: vessel radius 0.025, tube outer radius 0.012, fill 0.045, refinement cylinder
-    # (whole vessel) 0.045 high by default (3.5 gaps above the gap), coarsening above it + 2 coarse grains
+    # tiny: vessel radius 0.025, tube outer radius 0.012, fill 0.045; refinement cylinder of
+    # radius 0.018 (6 mm outside the tube: the outer annulus stays coarse, as outside the
+    # paper's 0.12 m cylinder) up to 0.045 (3.5 gaps above the gap), coarsening above it + 2
+    # coarse grains
     R = 0.025
     vs = [
         V("nocg", "no CG", "nocg"),
@@ -60,7 +62,7 @@ def variants(size):
     ]
     for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
         vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc))
-    for k, (rz, hz) in enumerate(((R, 0.03), (R, 0.02), (0.018, 0.045), (0.018, 0.025))):
+    for k, (rz, hz) in enumerate(((R, 0.045), (0.018, 0.03), (0.018, 0.02), (0.015, 0.045))):
         vs.append(V("mcg4-2-z%d" % (k + 1), "MCG 4/2 zone r %.3g h %.3g" % (rz, hz), "mcg", 4, 0, 2,
                     sets=["refr=%g" % rz, "refh=%g" % hz], group="placement", zone=(rz, hz)))
     return vs
@@ -69,7 +71,7 @@ def variants(size):
 def zone_distance(rz, hz, ro=0.012):
     """distance of the refinement zone's boundary upstream of the gap (z < GAP under the tube
     of outer radius ro), in gap sizes: down the annulus (hz - GAP) or, for a cylinder narrower
-    than the vessel, inward (rz - ro)"""
+    than the vessel, inward from its side (rz - ro)"""
     d = hz - GAP
     if rz < 0.025 - 1e-9:
         d = min(d, rz - ro)
@@ -95,12 +97,18 @@ def git_revision():
     return rev + ("+uncommitted" if dirty else "")
 
 
+def busy(pids):
+    """slots taken by processes started outside this invocation (--busy-while PID ...)"""
+    return sum(1 for p in pids or [] if os.path.exists("/proc/%d" % p))
+
+
 def cmd_run(a):
-    todo = [v for v in variants(a.size) if not a.only or v.name in a.only]
+    todo = [v for v in variants(a.size) if (not a.only or v.name in a.only)
+            and not os.path.exists(os.path.join(HERE, "runs", v.name, "run.json"))]
     running = []
     rev = git_revision()
     while todo or running:
-        while todo and len(running) < a.jobs:
+        while todo and len(running) + busy(a.busy_while) < a.jobs:
             v = todo.pop(0)
             p, t0, out, cmd = run_variant(v, a)
             running.append((v, p, t0, out, cmd))
@@ -304,6 +312,7 @@ def main(argv=None):
     p.add_argument("what", choices=("run", "collect"))
     p.add_argument("--only", nargs="*")
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--busy-while", type=int, nargs="*", help="PIDs of runs started before that hold a slot")
     p.add_argument("--size", default="tiny")
     p.add_argument("--tend", type=float, default=1.2)
     p.add_argument("--tw0", type=float, default=0.3)
