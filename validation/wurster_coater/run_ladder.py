@@ -14,7 +14,8 @@ Measured per run (scripts/wurster_post.py): the mean residence time per primary 
 zone over the window, its distribution, the circulating mass flow up the tube over the window,
 the mean entity count, DEM / CFD / coupling wall time. delta = (x - x_ref) / x_ref against the
 no-CG run; t_norm = wall time / the reference's (DEM part and whole DEM-CFD run).
-Figures (PNG, committed with results.csv): snapshots.png (Fig. 11), rtd.png (Fig. 13),
+Figures (PNG, committed with results.csv): snapshots.png (Fig. 11), series.png (entities and
+counted mass over time), rtd.png (Fig. 13),
 deviation.png (Fig. 14), laws.png (Fig. 15), placement.png (Fig. 17), cost.png (Fig. 18),
 accuracy_cost.png.
 """
@@ -122,7 +123,7 @@ def cmd_run(a):
             wall = time.time() - t0
             text = p.stdout.read().decode(errors="replace")
             meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev,
-                        command=" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd),
+                        command=" ".join(["python3"] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]),
                         finished=time.strftime("%Y-%m-%d %H:%M:%S"), tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size)
             os.makedirs(out, exist_ok=True)
             json.dump(meta, open(os.path.join(out, "run.json"), "w"), indent=1)
@@ -164,6 +165,8 @@ def write_csv(rows, argv):
                     return float("nan")
                 return (r[key] - ref[key]) / ref[key]
             refdem = ref.get("dem", float("nan")) * ref.get("total_s", float("nan")) if ref else float("nan")
+            command = r["command"].split(" ", 1)
+            command = "python3 " + command[1] if command[0].endswith("python3") else r["command"]
             w.writerow([v.name, v.label, v.group, v.law, "%.3f" % r["t_end"],
                         "%.3f" % (1e3 * r.get("mean_residence_s", float("nan"))), "%.3f" % rel("mean_residence_s"),
                         v.paper_res if v.paper_res is not None else "",
@@ -177,7 +180,7 @@ def write_csv(rows, argv):
                         "%.0f" % dem, "%.3f" % (dem / refdem) if ref else "",
                         v.paper_tdem if v.paper_tdem is not None else "",
                         "%.3f" % r.get("cfd", float("nan")), "%.3f" % r.get("coupling", float("nan")),
-                        "%.2f" % zone_distance(*v.zone) if v.zone else "", r["revision"], r["command"]])
+                        "%.2f" % zone_distance(*v.zone) if v.zone else "", r["revision"], command])
     print("wrote %s" % path)
     return ref
 
@@ -224,6 +227,22 @@ def plots(rows, ref):
         fig.colorbar(sc, ax=axes[0].tolist(), label="CG factor", shrink=0.6)
     fig.savefig(os.path.join(HERE, "snapshots.png"), dpi=110)
     plt.close(fig)
+
+    # entity counts and circulation over time
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+    for r in main:
+        ser = WP.series(r["case"])
+        axes[0].plot([q[0] for q in ser], [q[2] for q in ser], label=r["v"].label)
+        axes[1].plot([q[0] for q in ser], [1e3 * q[1] for q in ser], label=r["v"].label)
+    axes[0].set_yscale("log")
+    axes[0].set_xlabel("fluid time [s]")
+    axes[0].set_ylabel("entities")
+    axes[1].set_xlabel("fluid time [s]")
+    axes[1].set_ylabel("mass counted up the tube [g]")
+    for ax in axes:
+        ax.axvspan(rows[0]["tw0"], rows[0]["tw1"], color="0.92")
+    axes[1].legend(fontsize=7)
+    save(fig, "series.png")
 
     # residence time distributions (Fig. 13)
     fig, ax = plt.subplots(figsize=(6.5, 4))
