@@ -75,8 +75,20 @@ def time_shares(case):
     if not last:
         return {}
     m = re.search(r"DEM ([\d.e+-]+)%, CFD ([\d.e+-]+)%, coupling ([\d.e+-]+)% of ([\d.e+-]+) s; (\d+) couplings", last[-1])
-    return dict(dem=float(m.group(1)) / 100, cfd=float(m.group(2)) / 100, coupling=float(m.group(3)) / 100,
-                total_s=float(m.group(4)), couplings=int(m.group(5)))
+    out = dict(dem=float(m.group(1)) / 100, cfd=float(m.group(2)) / 100, coupling=float(m.group(3)) / 100,
+               total_s=float(m.group(4)), couplings=int(m.group(5)))
+    # CPU time of the solver process (OpenFOAM's ExecutionTime), summed over continuations:
+    # unlike wall time it does not grow when other jobs share the machine
+    cpu, prev = 0.0, 0.0
+    for l in open(log, errors="replace"):
+        mm = re.match(r"ExecutionTime = ([\d.e+-]+) s", l)
+        if mm:
+            t = float(mm.group(1))
+            if t < prev:  # a continuation restarts the clock
+                cpu += prev
+            prev = t
+    out["cpu_s"] = cpu + prev
+    return out
 
 
 def analyse(case, tw0, tw1):

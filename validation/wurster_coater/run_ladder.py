@@ -12,8 +12,10 @@ that many at once (the timings then all come from runs that shared the machine a
 
 Measured per run (scripts/wurster_post.py): the mean residence time per primary in the spray
 zone over the window, its distribution, the circulating mass flow up the tube over the window,
-the mean entity count, DEM / CFD / coupling wall time. delta = (x - x_ref) / x_ref against the
-no-CG run; t_norm = wall time / the reference's (DEM part and whole DEM-CFD run).
+the mean entity count, DEM / CFD / coupling time shares. delta = (x - x_ref) / x_ref against
+the no-CG run; t_norm = the solver's CPU time / the reference's (whole DEM-CFD run, and its DEM
+part: the DEM share times the CPU time); CPU rather than wall time, because other jobs shared
+the two cores at times.
 Figures (PNG, committed with results.csv): snapshots.png (Fig. 11), series.png (entities and
 counted mass over time), rtd.png (Fig. 13),
 deviation.png (Fig. 14), laws.png (Fig. 15), placement.png (Fig. 17), cost.png (Fig. 18),
@@ -154,17 +156,17 @@ def write_csv(rows, argv):
         w.writerow(["name", "label", "group", "law", "t_reached_s", "mean_residence_ms", "delta_residence",
                     "paper_delta_residence", "circulation_g_s", "circulation_err_g_s", "delta_circulation",
                     "paper_delta_circulation", "fraction_never_in_zone", "entities_mean", "n_norm", "paper_n_norm",
-                    "wall_s", "t_norm", "dem_s", "t_dem_norm", "paper_t_dem_norm", "cfd_share", "coupling_share",
+                    "wall_s", "cpu_s", "t_norm", "dem_cpu_s", "t_dem_norm", "paper_t_dem_norm", "cfd_share", "coupling_share",
                     "zone_distance_gaps", "revision", "command"])
         for r in rows:
             v = r["v"]
-            dem = r.get("dem", float("nan")) * r.get("total_s", float("nan"))
+            dem = r.get("dem", float("nan")) * r.get("cpu_s", float("nan"))
 
             def rel(key):
                 if ref is None or key not in r or key not in ref or ref[key] == 0:
                     return float("nan")
                 return (r[key] - ref[key]) / ref[key]
-            refdem = ref.get("dem", float("nan")) * ref.get("total_s", float("nan")) if ref else float("nan")
+            refdem = ref.get("dem", float("nan")) * ref.get("cpu_s", float("nan")) if ref else float("nan")
             command = r["command"].split(" ", 1)
             command = "python3 " + command[1] if command[0].endswith("python3") else r["command"]
             w.writerow([v.name, v.label, v.group, v.law, "%.3f" % r["t_end"],
@@ -176,7 +178,8 @@ def write_csv(rows, argv):
                         "%.3f" % r.get("fraction_zero", float("nan")), "%.0f" % r.get("entities_mean", float("nan")),
                         "%.3f" % (r.get("entities_mean", float("nan")) / ref["entities_mean"]) if ref and "entities_mean" in ref else "",
                         v.paper_n if v.paper_n is not None else "",
-                        "%.0f" % r["wall_s"], "%.3f" % (r["wall_s"] / ref["wall_s"]) if ref else "",
+                        "%.0f" % r["wall_s"], "%.0f" % r.get("cpu_s", float("nan")),
+                        "%.3f" % (r["cpu_s"] / ref["cpu_s"]) if ref else "",
                         "%.0f" % dem, "%.3f" % (dem / refdem) if ref else "",
                         v.paper_tdem if v.paper_tdem is not None else "",
                         "%.3f" % r.get("cfd", float("nan")), "%.3f" % r.get("coupling", float("nan")),
@@ -216,7 +219,8 @@ def plots(rows, ref):
             cols, data = WP.read_dump(snaps[-1])
             ix, iy, iz, il = cols.index("x"), cols.index("y"), cols.index("z"), cols.index("f_cgFactor")
             sel = [d for d in data if abs(d[iy]) < 0.005]
-            sc = ax.scatter([d[ix] for d in sel], [d[iz] for d in sel], c=[d[il] for d in sel], s=2, cmap="viridis",
+            sc = ax.scatter([d[ix] for d in sel], [d[iz] for d in sel], c=[d[il] for d in sel],
+                            s=[1.5 * d[il] ** 2 for d in sel], cmap="viridis",
                             vmin=1, vmax=6)
         ax.set_title(r["v"].label, fontsize=8)
         ax.set_aspect("equal")
@@ -305,9 +309,9 @@ def plots(rows, ref):
     if ref:
         fig, ax = plt.subplots(figsize=(7, 3.8))
         x = np.arange(len(others))
-        refdem = ref["dem"] * ref["total_s"]
-        ax.bar(x - 0.27, [r["wall_s"] / ref["wall_s"] for r in others], 0.27, label="DEM-CFD time")
-        ax.bar(x, [r["dem"] * r["total_s"] / refdem for r in others], 0.27, label="DEM time")
+        refdem = ref["dem"] * ref["cpu_s"]
+        ax.bar(x - 0.27, [r["cpu_s"] / ref["cpu_s"] for r in others], 0.27, label="DEM-CFD time")
+        ax.bar(x, [r["dem"] * r["cpu_s"] / refdem for r in others], 0.27, label="DEM time")
         ax.bar(x + 0.27, [r["entities_mean"] / ref["entities_mean"] for r in others], 0.27, label="entities")
         ax.set_xticks(x)
         ax.set_xticklabels([r["v"].label for r in others], rotation=30, fontsize=7)
@@ -317,8 +321,8 @@ def plots(rows, ref):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for r in [q for q in rows if q["name"] != "nocg"]:
             dd = max(abs(delta(r, "circulation_kg_s")), abs(delta(r, "mean_residence_s")))
-            ax.plot(r["wall_s"] / ref["wall_s"], dd, "o")
-            ax.annotate(r["v"].label, (r["wall_s"] / ref["wall_s"], dd), fontsize=6)
+            ax.plot(r["cpu_s"] / ref["cpu_s"], dd, "o")
+            ax.annotate(r["v"].label, (r["cpu_s"] / ref["cpu_s"], dd), fontsize=6)
         ax.set_xscale("log")
         ax.set_xlabel("DEM-CFD time / no CG")
         ax.set_ylabel("max |delta| (residence, circulation)")
