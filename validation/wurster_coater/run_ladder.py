@@ -3,10 +3,11 @@
 
   run_ladder.py run [--only NAME ...] [--jobs 2] [--tend T --tw0 T0 --tw1 T1] [--size tiny]
   run_ladder.py collect            results.csv + figures from runs/<name>/ (what has finished)
+  run_ladder.py adopt [--revision R]   record runs that finished after their driver was stopped
 
 Variants: no CG (the reference); CG l = 2, 4, 6; MCG 2/1, 4/2/1, 4/2, 6/3 with SDS scaling; the
-contact-scaling study for MCG 4/2 (SDS-fric, l3, l2); the zone-placement study for MCG 4/2
-(refinement cylinder radius and height; distance of its boundary upstream of the gap, in gap
+contact-scaling study for MCG 4/2 (SDS-fric, l3, l2); zone placement: MCG 2/1 with the
+refinement cylinder closer to the tube (distance of its boundary upstream of the gap, in gap
 sizes). Each variant is one mcgDEMFoam run (scripts/run_wurster.py) on one core; --jobs runs
 that many at once (the timings then all come from runs that shared the machine alike).
 
@@ -58,16 +59,19 @@ def variants(size):
         V("cg2", "CG 2", "cg", 2),
         V("cg4", "CG 4", "cg", 4),
         V("cg6", "CG 6", "cg", 6),
-        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41),
+        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41,
+          zone=(0.018, 0.045)),
         V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36),
         V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05),
         V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017),
     ]
     for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
         vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc))
-    for k, (rz, hz) in enumerate(((R, 0.045), (0.018, 0.03), (0.018, 0.02), (0.015, 0.045))):
-        vs.append(V("mcg4-2-z%d" % (k + 1), "MCG 4/2 zone r %.3g h %.3g" % (rz, hz), "mcg", 4, 0, 2,
-                    sets=["refr=%g" % rz, "refh=%g" % hz], group="placement", zone=(rz, hz)))
+    # zone placement: in this 0.05 m vessel the only freedom is the refinement cylinder's radius
+    # and the coarsening margin; MCG 2/1 with the cylinder 4 mm outside the tube and coarsening
+    # one coarse grain outside it (the outer annulus, 39 % of the bed, coarse)
+    vs.append(V("mcg2-1-near", "MCG 2/1 near (r 0.016)", "mcg", 2, 0, 1, sets=["refr=0.016", "cmargin=1"],
+                group="placement", zone=(0.016, 0.045)))
     return vs
 
 
@@ -130,6 +134,31 @@ def cmd_run(a):
             os.makedirs(out, exist_ok=True)
             json.dump(meta, open(os.path.join(out, "run.json"), "w"), indent=1)
             print("ladder: %s finished rc %d in %.0f s\n%s" % (v.name, p.returncode, wall, text[-400:]), flush=True)
+
+
+def adopt(a):
+    """write run.json for runs that finished without this driver watching them (it was
+    stopped while they ran): wall time = the solver's last ClockTime"""
+    import re
+    rev = git_revision()
+    for v in variants(a.size):
+        d = os.path.join(HERE, "runs", v.name)
+        log = os.path.join(d, "log.mcgDEMFoam")
+        if os.path.exists(os.path.join(d, "run.json")) or not os.path.exists(log):
+            continue
+        text = open(log, errors="replace").read()
+        if "\nEnd\n" not in text:
+            print("adopt: %s has not finished" % v.name)
+            continue
+        clock = [float(x) for x in re.findall(r"ClockTime = ([\d.e+-]+) s", text)]
+        cmd = ["python3", "scripts/run_wurster.py", "--size", a.size, "--mode", v.mode, "--l", str(v.l), "--lmid",
+               str(v.lmid), "--lmin", str(v.lmin), "--law", v.law, "--tend", str(a.tend), "--tw0", str(a.tw0),
+               "--tw1", str(a.tw1), "--out", os.path.relpath(d, ROOT)] + sum((["--set", s_] for s_ in v.sets), [])
+        meta = dict(name=v.name, wall_s=clock[-1], rc=0, revision=a.revision or rev, command=" ".join(cmd),
+                    finished=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(log))),
+                    tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size, note="adopted: the driver was stopped while it ran")
+        json.dump(meta, open(os.path.join(d, "run.json"), "w"), indent=1)
+        print("adopt: %s (%.0f s)" % (v.name, clock[-1]))
 
 
 def collect(a):
@@ -293,7 +322,7 @@ def plots(rows, ref):
         save(fig, "laws.png")
 
     # zone placement (Fig. 17)
-    pl = [r for r in rows if r["v"].group == "placement"]
+    pl = [r for r in rows if r["v"].zone]
     if pl:
         fig, ax = plt.subplots(figsize=(5, 3.5))
         ax.plot([zone_distance(*r["v"].zone) for r in pl], [delta(r, "circulation_kg_s") for r in pl], "o", label="circulation")
@@ -301,7 +330,10 @@ def plots(rows, ref):
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
         ax.set_ylabel("delta vs no CG")
-        ax.set_title("MCG 4/2: zone placement")
+        ax.set_title("MCG 2/1: zone placement")
+        for r in pl:
+            ax.annotate("entities %.2f" % (r["entities_mean"] / ref["entities_mean"]) if ref else "",
+                        (zone_distance(*r["v"].zone), delta(r, "circulation_kg_s")), fontsize=6)
         ax.legend(fontsize=7)
         save(fig, "placement.png")
 
@@ -332,7 +364,8 @@ def plots(rows, ref):
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=("run", "collect"))
+    p.add_argument("what", choices=("run", "collect", "adopt"))
+    p.add_argument("--revision", help="adopt: the revision the adopted runs ran at")
     p.add_argument("--only", nargs="*")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--busy-while", type=int, nargs="*", help="PIDs of runs started before that hold a slot")
@@ -343,6 +376,8 @@ def main(argv=None):
     a = p.parse_args(argv)
     if a.what == "run":
         cmd_run(a)
+    if a.what == "adopt":
+        adopt(a)
     rows = collect(a)
     ref = write_csv(rows, argv)
     plots(rows, ref)
