@@ -21,14 +21,8 @@ import os
 import re
 import sys
 
-
-def slope(ts, ms):
-    n = len(ts)
-    if n < 2:
-        return float("nan")
-    mt, mm = sum(ts) / n, sum(ms) / n
-    stt = sum((t - mt) ** 2 for t in ts)
-    return sum((t - mt) * (m - mm) for t, m in zip(ts, ms)) / stt if stt > 0 else float("nan")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from hopper_discharge import slope  # noqa: E402  (least-squares slope)
 
 
 def series(case):
