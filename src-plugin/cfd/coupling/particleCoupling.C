@@ -15,6 +15,19 @@ double wallTime() { return MPI_Wtime(); }
 }
 
 
+bool particleCoupling::choice(const word& key, const word& first, const word& second) const
+{
+    const word value(dict_.getOrDefault<word>(key, first));
+    if (value != first && value != second)
+    {
+        FatalIOErrorInFunction(dict_)
+            << key << " '" << value << "' unknown (known: " << first << " " << second << ")"
+            << exit(FatalIOError);
+    }
+    return value == first;
+}
+
+
 particleCoupling::particleCoupling(const fvMesh& mesh)
 :
     mesh_(mesh),
@@ -57,43 +70,16 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
                 << "' in forceModels (known: drag pressureGradient)" << exit(FatalIOError);
         }
     }
-    const word mode(dict_.getOrDefault<word>("momentumCoupling", "semiImplicit"));
-    if (mode == "explicit") implicit_ = false;
-    else if (mode != "semiImplicit")
-    {
-        FatalIOErrorInFunction(dict_)
-            << "momentumCoupling '" << mode << "' unknown (known: semiImplicit explicit)"
-            << exit(FatalIOError);
-    }
-    const word slip(dict_.getOrDefault<word>("slipVelocity", "superficial"));
-    if (slip == "cell") superficialSlip_ = false;
-    else if (slip != "superficial")
-    {
-        FatalIOErrorInFunction(dict_)
-            << "slipVelocity '" << slip << "' unknown (known: superficial cell)"
-            << exit(FatalIOError);
-    }
-    const word interp(dict_.getOrDefault<word>("interpolation", "cell"));
-    if (interp == "trilinear") trilinear_ = true;
-    else if (interp != "cell")
-    {
-        FatalIOErrorInFunction(dict_)
-            << "interpolation '" << interp << "' unknown (known: cell trilinear)"
-            << exit(FatalIOError);
-    }
+    implicit_ = choice("momentumCoupling", "semiImplicit", "explicit");
+    superficialSlip_ = choice("slipVelocity", "superficial", "cell");
+    trilinear_ = !choice("interpolation", "cell", "trilinear");
     if (trilinear_)
     {
         // neighbours by direction; the mesh must be made of axis-aligned hexahedra
-        const pointField& pts = mesh_.points();
         forAll(mesh_.cells(), celli)
         {
-            const boundBox bb(pts, mesh_.cellPoints()[celli], false);
-            const vector sp = bb.span();
-            if
-            (
-                mesh_.cells()[celli].size() != 6
-             || mag(sp.x()*sp.y()*sp.z() - mesh_.V()[celli]) > 1e-9*mesh_.V()[celli]
-            )
+            boundBox bb;
+            if (!axisAlignedHex(mesh_, celli, bb))
             {
                 FatalIOErrorInFunction(dict_)
                     << "interpolation trilinear needs an axis-aligned hexahedral mesh; cell "
@@ -318,8 +304,8 @@ void particleCoupling::evolve
     // divided by the cell's eps. The fluid's implicit source is shifted by the same difference,
     // so that in a steady state it is exactly minus the drag on the particles.
     tmp<volVectorField> tUf;
-    if (superficialSlip_) tUf = fvc::reconstruct(alphaPhi)/alpha;
-    const volVectorField& Uf = superficialSlip_ ? tUf() : U;
+    if (superficialSlip_ && dragForce_) tUf = fvc::reconstruct(alphaPhi)/alpha;
+    const volVectorField& Uf = tUf.valid() ? tUf() : U;
     force_.assign(3*size_t(n), 0.0);
     Ksl.primitiveFieldRef() = 0;
     Us.primitiveFieldRef() = Zero;

@@ -61,6 +61,10 @@ class particleCoupling
     scalar tDem_, tCfd_, tCouple_;
     label nCouplings_;
 
+    //- a two-valued keyword of couplingProperties: true for 'first' (the default), false for
+    //  'second'; any other value is a fatal error naming the keyword and both choices
+    bool choice(const word& key, const word& first, const word& second) const;
+
     //- trilinear interpolation between cell centres of an axis-aligned hexahedral mesh; a
     //  missing neighbour (boundary, processor boundary) repeats the cell's own value
     template<class Type>

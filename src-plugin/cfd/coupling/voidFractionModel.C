@@ -91,6 +91,15 @@ void dividedVoidFraction::share
 }
 
 
+bool axisAlignedHex(const fvMesh& mesh, label celli, boundBox& bb)
+{
+    bb = boundBox(mesh.points(), mesh.cellPoints()[celli], false);
+    const vector s = bb.span();
+    return mesh.cells()[celli].size() == 6
+        && mag(s.x()*s.y()*s.z() - mesh.V()[celli]) <= 1e-9*mesh.V()[celli];
+}
+
+
 porousCubeVoidFraction::porousCubeVoidFraction
 (
     const dictionary& dict, const fvMesh& mesh, const meshSearch& search
@@ -99,24 +108,17 @@ porousCubeVoidFraction::porousCubeVoidFraction
   minCellEdge_(GREAT),
   cellBb_(mesh.nCells())
 {
-    // axis-aligned hexahedra: 6 faces, and a cell volume equal to its bounding box's
-    const pointField& pts = mesh.points();
     forAll(mesh.cells(), celli)
     {
-        const boundBox bb(pts, mesh.cellPoints()[celli], false);
-        cellBb_[celli] = bb;
-        const vector s = bb.span();
-        if
-        (
-            mesh.cells()[celli].size() != 6
-         || mag(s.x()*s.y()*s.z() - mesh.V()[celli]) > 1e-9*mesh.V()[celli]
-        )
+        boundBox& bb = cellBb_[celli];
+        if (!axisAlignedHex(mesh, celli, bb))
         {
             FatalErrorInFunction
                 << "voidFractionModel porousCube needs an axis-aligned hexahedral mesh; cell "
                 << celli << " at " << mesh.C()[celli] << " is not one (use 'divided')"
                 << exit(FatalError);
         }
+        const vector s = bb.span();
         minCellEdge_ = min(minCellEdge_, cmptMin(s));
     }
     reduce(minCellEdge_, minOp<scalar>());

@@ -25,6 +25,12 @@ namespace Foam
 namespace mcg
 {
 
+//- the bounding box of cell celli; true when the cell is an axis-aligned hexahedron (6 faces,
+//  and a volume equal to its bounding box's), as porousCube and the trilinear interpolation
+//  of the coupling need
+bool axisAlignedHex(const fvMesh& mesh, label celli, boundBox& bb);
+
+
 class voidFractionModel
 {
 protected:
