@@ -61,6 +61,34 @@ def residence_samples(case):
     return ts, ws
 
 
+def solver_cpu(log):
+    """CPU time of the solver process (OpenFOAM's ExecutionTime), summed over the segments of a
+    run that was continued (each restarts the clock). A segment stopped after its last
+    checkpoint counts only up to the time the next segment restarted from, so that the steps
+    done twice count once. Unlike wall time it does not grow when other jobs share the machine."""
+    segs, t_now = [], None
+    for line in open(log, errors="replace"):
+        m = re.match(r"Time = ([\d.e+-]+)\s*$", line)
+        if m:
+            t_now = float(m.group(1))
+            continue
+        m = re.match(r"ExecutionTime = ([\d.e+-]+) s", line)
+        if m:
+            e = float(m.group(1))
+            if not segs or e < segs[-1][-1][1]:
+                segs.append([])
+            segs[-1].append((t_now, e))
+    cpu = 0.0
+    for k, seg in enumerate(segs):
+        nxt = segs[k + 1][0][0] if k + 1 < len(segs) else None
+        if nxt is None:
+            cpu += seg[-1][1]
+        else:  # the next segment's first step is its restart time + dt
+            kept = [e for t, e in seg if t is not None and t < nxt - 1e-12]
+            cpu += kept[-1] if kept else 0.0
+    return cpu
+
+
 def time_shares(case):
     log = os.path.join(case, "log.mcgDEMFoam")
     if not os.path.exists(log):
@@ -71,17 +99,7 @@ def time_shares(case):
     m = re.search(r"DEM ([\d.e+-]+)%, CFD ([\d.e+-]+)%, coupling ([\d.e+-]+)% of ([\d.e+-]+) s; (\d+) couplings", last[-1])
     out = dict(dem=float(m.group(1)) / 100, cfd=float(m.group(2)) / 100, coupling=float(m.group(3)) / 100,
                total_s=float(m.group(4)), couplings=int(m.group(5)))
-    # CPU time of the solver process (OpenFOAM's ExecutionTime), summed over continuations:
-    # unlike wall time it does not grow when other jobs share the machine
-    cpu, prev = 0.0, 0.0
-    for l in open(log, errors="replace"):
-        mm = re.match(r"ExecutionTime = ([\d.e+-]+) s", l)
-        if mm:
-            t = float(mm.group(1))
-            if t < prev:  # a continuation restarts the clock
-                cpu += prev
-            prev = t
-    out["cpu_s"] = cpu + prev
+    out["cpu_s"] = solver_cpu(log)
     return out
 
 

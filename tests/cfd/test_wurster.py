@@ -82,7 +82,7 @@ class ShortRun(unittest.TestCase):
         out = tempfile.mkdtemp(prefix="mcgwurster-run-")
         p = subprocess.run([sys.executable, RUN, "--size", "tiny", "--mode", "mcg", "--l", "4", "--lmid", "2",
                             "--lmin", "1", "--tend", "0.02", "--tw0", "0.005", "--tw1", "0.02", "--set", "tsettle=0.02",
-                            "--out", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=1500)
+                            "--set", "zct=0.07", "--out", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=1500)
         text = p.stdout.decode()
         self.assertEqual(p.returncode, 0, text[-3000:])
         log = open(os.path.join(out, "log.mcgDEMFoam")).read()

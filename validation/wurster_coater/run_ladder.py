@@ -1,9 +1,22 @@
 #!/usr/bin/env python3
 """The Wurster coater ladder (Brandt et al. 2024, section 6) on the reduced geometry.
 
-  run_ladder.py run [--only NAME ...] [--jobs 2] [--tend T --tw0 T0 --tw1 T1] [--size tiny]
-  run_ladder.py collect            results.csv + figures from runs/<name>/ (what has finished)
+  run_ladder.py run [--only NAME ...] [--jobs 2] [--tend T --tw0 T0 --tw1 T1] [--size tiny|small]
+  run_ladder.py collect [--size S]  results.csv + figures from the runs that have finished
   run_ladder.py adopt [--revision R]   record runs that finished after their driver was stopped
+  run_ladder.py pack [--size S]     archive the runs for the next session (see below)
+
+Folders: tiny in runs/<name>/, its results here; other sizes in runs/<size>/<name>/, their
+results in <size>/. A run that has a case folder but no run.json (its driver was stopped, or the
+session ended) is continued from its last checkpoint (scripts/run_wurster.py --continue), not
+started again.
+
+Across sessions (each starts from a fresh checkout, where runs/ is not kept): `pack` writes
+<size>/runs/<name>.tar.xz, committed, for every run folder: for a finished run the files its
+analysis reads (series, residence dumps, the last snapshot, the solver log, run.json); for an
+unfinished one in addition its case and its latest checkpoint (OpenFOAM fields + LIGGGHTS
+restart), from which `run` continues it. `run` and `collect` unpack an archive whose run
+folder is missing.
 
 Variants: no CG (the reference); CG l = 2, 4, 6; MCG 2/1, 4/2/1, 4/2, 6/3 with SDS scaling; the
 contact-scaling study for MCG 4/2 (SDS-fric, l3, l2); zone placement: MCG 2/1 with the
@@ -37,6 +50,19 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import wurster_post as WP  # noqa: E402
 
 GAP = 0.01
+# per size: vessel radius, tube outer radius, the generator's refinement cylinder (radius, height)
+GEOMETRY = {"tiny": dict(R=0.025, ro=0.012, refine=(0.018, 0.045)),
+            "small": dict(R=0.04, ro=0.017, refine=(0.04, 0.05))}
+
+
+def run_root(size):
+    return os.path.join(HERE, "runs") if size == "tiny" else os.path.join(HERE, "runs", size)
+
+
+def result_dir(size):
+    d = HERE if size == "tiny" else os.path.join(HERE, size)
+    os.makedirs(d, exist_ok=True)
+    return d
 
 
 class V:
@@ -49,6 +75,8 @@ class V:
 
 
 def variants(size):
+    if size == "small":
+        return variants_small()
     # tiny: vessel radius 0.025, tube outer radius 0.012, fill 0.045; refinement cylinder of
     # radius 0.018 (6 mm outside the tube: the outer annulus stays coarse, as outside the
     # paper's 0.12 m cylinder) up to 0.045 (3.5 gaps above the gap), coarsening above it + 2
@@ -75,23 +103,69 @@ def variants(size):
     return vs
 
 
-def zone_distance(rz, hz, ro=0.012):
+def variants_small():
+    """small: vessel radius 0.04, tube outer radius 0.017, fill 0.05. The MCG runs use the
+    generator's refinement cylinder, the whole vessel up to the fill height (as the paper's
+    0.12 x 0.1 m cylinder spans its dense bed), coarsening 2 coarse grains above it. The
+    placement study (paper Fig. 16 a-f, MCG 4/2) moves the cylinder's top and side towards the
+    gap; its configuration (a) is the main MCG 4/2 run."""
+    z = GEOMETRY["small"]["refine"]
+    vs = [
+        V("nocg", "no CG", "nocg"),
+        V("cg2", "CG 2", "cg", 2),
+        V("cg4", "CG 4", "cg", 4),
+        V("cg6", "CG 6", "cg", 6),
+        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41, zone=z),
+        V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36, zone=z),
+        V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05, zone=z),
+        V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017, zone=z),
+    ]
+    for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
+        vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc, zone=z))
+    # (b) the cylinder half the bed high, coarsening around the tube above it but inside the
+    # tube only above the bed (the paper: after the spray zone); (c) 1.5 gaps of the tube's
+    # side; (d) both; (e) 0.9 gaps of the side; (f) 0.9 gaps of the side, 1 gap above the gap
+    for name, rz, hz, paper in (("b", 0.04, 0.03, 0.108), ("c", 0.032, 0.05, 0.106), ("d", 0.032, 0.03, 0.118),
+                                ("e", 0.026, 0.05, 0.139), ("f", 0.026, 0.02, 0.166)):
+        sets = ["refr=%g" % rz, "refh=%g" % hz]
+        if hz < z[1]:
+            sets.append("zct=%g" % (z[1] + 0.008))
+        vs.append(V("mcg4-2-z" + name, "MCG 4/2 (%s)" % name, "mcg", 4, 0, 2, sets=sets, group="placement",
+                    paper_circ=paper, zone=(rz, hz)))
+    return vs
+
+
+def zone_distance(rz, hz, ro=0.012, R=0.025):
     """distance of the refinement zone's boundary upstream of the gap (z < GAP under the tube
     of outer radius ro), in gap sizes: down the annulus (hz - GAP) or, for a cylinder narrower
     than the vessel, inward from its side (rz - ro)"""
     d = hz - GAP
-    if rz < 0.025 - 1e-9:
+    if rz < R - 1e-9:
         d = min(d, rz - ro)
     return d / GAP
 
 
-def run_variant(v, a):
-    out = os.path.join(HERE, "runs", v.name)
+def variant_command(v, a, out):
     cmd = [sys.executable, os.path.join(ROOT, "scripts", "run_wurster.py"), "--size", a.size, "--mode", v.mode,
            "--l", str(v.l), "--lmid", str(v.lmid), "--lmin", str(v.lmin), "--law", v.law, "--tend", str(a.tend),
            "--tw0", str(a.tw0), "--tw1", str(a.tw1), "--out", out]
     for s in v.sets:
         cmd += ["--set", s]
+    return cmd
+
+
+def started(out):
+    """a case folder whose run was stopped: it has a LIGGGHTS restart to continue from"""
+    rdir = os.path.join(out, "restart")
+    return os.path.isdir(rdir) and any(f.endswith(".restart") for f in os.listdir(rdir))
+
+
+def run_variant(v, a):
+    out = os.path.join(run_root(a.size), v.name)
+    cmd = variant_command(v, a, out)
+    if started(out):
+        cmd = [sys.executable, os.path.join(ROOT, "scripts", "run_wurster.py"), "--continue", "--out", out,
+               "--tend", str(a.tend)]
     t0 = time.time()
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     return p, t0, out, cmd
@@ -110,8 +184,10 @@ def busy(pids):
 
 
 def cmd_run(a):
+    for v in variants(a.size):
+        unpack(a.size, v.name)
     todo = [v for v in variants(a.size) if (not a.only or v.name in a.only)
-            and not os.path.exists(os.path.join(HERE, "runs", v.name, "run.json"))]
+            and not os.path.exists(os.path.join(run_root(a.size), v.name, "run.json"))]
     running = []
     rev = git_revision()
     while todo or running:
@@ -128,12 +204,92 @@ def cmd_run(a):
             running.remove(item)
             wall = time.time() - t0
             text = p.stdout.read().decode(errors="replace")
-            meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev,
+            segments = continuation_walls(out)
+            if segments:  # a continued run: the wall time of all its segments
+                wall = sum(segments)
+            cmd = variant_command(v, a, out)
+            meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev, segments=len(segments) or 1,
                         command=" ".join(["python3"] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]),
                         finished=time.strftime("%Y-%m-%d %H:%M:%S"), tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size)
             os.makedirs(out, exist_ok=True)
             json.dump(meta, open(os.path.join(out, "run.json"), "w"), indent=1)
             print("ladder: %s finished rc %d in %.0f s\n%s" % (v.name, p.returncode, wall, text[-400:]), flush=True)
+
+
+def archive_path(size, name):
+    return os.path.join(result_dir(size), "runs", name + ".tar.xz")
+
+
+def unpack(size, name):
+    """restore runs/<size>/<name> from its committed archive, if the folder is missing"""
+    out = os.path.join(run_root(size), name)
+    arc = archive_path(size, name)
+    if os.path.exists(out) or not os.path.exists(arc):
+        return
+    import tarfile
+    os.makedirs(run_root(size), exist_ok=True)
+    with tarfile.open(arc) as tf:
+        tf.extractall(run_root(size))
+    print("ladder: unpacked %s" % os.path.relpath(arc, ROOT))
+
+
+def checkpoint_to_pack(d):
+    """the latest checkpoint of run folder d (OpenFOAM time, its LIGGGHTS restart) that is at
+    least a minute old: a younger one may still be being written by the running job"""
+    import re
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    import run_wurster as RW
+    cp = open(os.path.join(d, "constant", "couplingProperties")).read()
+    m = re.search(r'"-var" "tsettle" "([^"]+)"', cp)
+    tsettle = float(m.group(1)) if m else 0.2
+    times = sorted((float(x), x) for x in os.listdir(d) if re.match(r"^[\d.]+$", x) and float(x) > 0)
+    for t, name in reversed(times):
+        f = os.path.join(d, "restart", "wurster.%d.restart" % int(round((tsettle + t) / RW.DT_DEM)))
+        if os.path.exists(f) and time.time() - max(os.path.getmtime(f), os.path.getmtime(os.path.join(d, name))) > 60:
+            return name, f
+    return None
+
+
+def pack(a):
+    """archive each run folder of this size (see the module's doc)"""
+    import glob
+    import re
+    import tarfile
+    for v in variants(a.size):
+        d = os.path.join(run_root(a.size), v.name)
+        if not os.path.isdir(d):
+            continue
+        names = ["run.json", "continuations.txt", "wurster.txt", "geometry.txt", "log.mcgDEMFoam", "log.liggghts"]
+        files = [n for n in names if os.path.exists(os.path.join(d, n))]
+        files += [os.path.basename(f) for f in glob.glob(os.path.join(d, "res.*.dump"))]
+        snaps = sorted(glob.glob(os.path.join(d, "snap.*.dump")), key=lambda f: int(re.findall(r"(\d+)", f)[-1]))
+        files += [os.path.basename(f) for f in snaps[-1:]]
+        state = "finished"
+        if not os.path.exists(os.path.join(d, "run.json")):
+            found = checkpoint_to_pack(d)
+            if found is None:
+                print("pack: %s has no checkpoint yet" % v.name)
+                continue
+            state = "checkpoint t = %s" % found[0]
+            files += ["0", "constant", "system", "meshes", found[0], os.path.join("restart", os.path.basename(found[1]))]
+            files += [n for n in os.listdir(d) if n.endswith(".in")]
+        arc = archive_path(a.size, v.name)
+        os.makedirs(os.path.dirname(arc), exist_ok=True)
+        with tarfile.open(arc + ".tmp", "w:xz") as tf:
+            for f in sorted(set(files)):
+                tf.add(os.path.join(d, f), arcname=os.path.join(v.name, f))
+        os.replace(arc + ".tmp", arc)
+        print("pack: %s (%s): %s, %.1f MB" % (v.name, state, os.path.relpath(arc, ROOT), os.path.getsize(arc) / 1e6))
+
+
+def continuation_walls(out):
+    """wall times [s] of a run's segments that ran to their end (scripts/run_wurster.py writes
+    continuations.txt); a segment stopped from outside is not in it"""
+    path = os.path.join(out, "continuations.txt")
+    if not os.path.exists(path):
+        return []
+    import re
+    return [float(m.group(1)) for m in (re.search(r" ([\d.]+) s rc", l) for l in open(path)) if m]
 
 
 def adopt(a):
@@ -142,7 +298,7 @@ def adopt(a):
     import re
     rev = git_revision()
     for v in variants(a.size):
-        d = os.path.join(HERE, "runs", v.name)
+        d = os.path.join(run_root(a.size), v.name)
         log = os.path.join(d, "log.mcgDEMFoam")
         if os.path.exists(os.path.join(d, "run.json")) or not os.path.exists(log):
             continue
@@ -164,7 +320,8 @@ def adopt(a):
 def collect(a):
     rows = []
     for v in variants(a.size):
-        d = os.path.join(HERE, "runs", v.name)
+        unpack(a.size, v.name)
+        d = os.path.join(run_root(a.size), v.name)
         if not os.path.exists(os.path.join(d, "run.json")):
             continue
         meta = json.load(open(os.path.join(d, "run.json")))
@@ -175,9 +332,9 @@ def collect(a):
     return rows
 
 
-def write_csv(rows, argv):
+def write_csv(rows, argv, size="tiny"):
     ref = next((r for r in rows if r["name"] == "nocg"), None)
-    path = os.path.join(HERE, "results.csv")
+    path = os.path.join(result_dir(size), "results.csv")
     with open(path, "w", newline="") as f:
         f.write("# Wurster coater ladder (reduced geometry; see README.md). Made by: validation/wurster_coater/"
                 "run_ladder.py %s\n" % " ".join(argv))
@@ -212,12 +369,17 @@ def write_csv(rows, argv):
                         "%.0f" % dem, "%.3f" % (dem / refdem) if ref else "",
                         v.paper_tdem if v.paper_tdem is not None else "",
                         "%.3f" % r.get("cfd", float("nan")), "%.3f" % r.get("coupling", float("nan")),
-                        "%.2f" % zone_distance(*v.zone) if v.zone else "", r["revision"], command])
+                        "%.2f" % zone_distance(*v.zone, **zone_geometry(size)) if v.zone else "", r["revision"], command])
     print("wrote %s" % path)
     return ref
 
 
-def plots(rows, ref):
+def zone_geometry(size):
+    g = GEOMETRY.get(size, GEOMETRY["tiny"])
+    return dict(ro=g["ro"], R=g["R"])
+
+
+def plots(rows, ref, size="tiny"):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -229,9 +391,9 @@ def plots(rows, ref):
 
     def save(fig, name):
         fig.tight_layout()
-        fig.savefig(os.path.join(HERE, name), dpi=110)
+        fig.savefig(os.path.join(result_dir(size), name), dpi=110)
         plt.close(fig)
-        print("wrote %s" % os.path.join(HERE, name))
+        print("wrote %s" % os.path.join(result_dir(size), name))
 
     main = [r for r in rows if r["v"].group == "main"]
 
@@ -258,7 +420,7 @@ def plots(rows, ref):
     axes[0][0].set_ylabel("z [m]")
     if main:
         fig.colorbar(sc, ax=axes[0].tolist(), label="CG factor", shrink=0.6)
-    fig.savefig(os.path.join(HERE, "snapshots.png"), dpi=110)
+    fig.savefig(os.path.join(result_dir(size), "snapshots.png"), dpi=110)
     plt.close(fig)
 
     # entity counts and circulation over time
@@ -322,18 +484,19 @@ def plots(rows, ref):
         save(fig, "laws.png")
 
     # zone placement (Fig. 17)
-    pl = [r for r in rows if r["v"].zone]
+    base = "mcg4-2" if size == "small" else "mcg2-1"  # the variant whose zones the study moves
+    pl = [r for r in rows if r["v"].zone and (r["v"].group == "placement" or r["v"].name == base)]
     if pl:
         fig, ax = plt.subplots(figsize=(5, 3.5))
-        ax.plot([zone_distance(*r["v"].zone) for r in pl], [delta(r, "circulation_kg_s") for r in pl], "o", label="circulation")
-        ax.plot([zone_distance(*r["v"].zone) for r in pl], [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
+        ax.plot([zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl], [delta(r, "circulation_kg_s") for r in pl], "o", label="circulation")
+        ax.plot([zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl], [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
         ax.set_ylabel("delta vs no CG")
-        ax.set_title("MCG 2/1: zone placement")
+        ax.set_title("%s: zone placement" % ("MCG 4/2" if size == "small" else "MCG 2/1"))
         for r in pl:
             ax.annotate("entities %.2f" % (r["entities_mean"] / ref["entities_mean"]) if ref else "",
-                        (zone_distance(*r["v"].zone), delta(r, "circulation_kg_s")), fontsize=6)
+                        (zone_distance(*r["v"].zone, **zone_geometry(size)), delta(r, "circulation_kg_s")), fontsize=6)
         ax.legend(fontsize=7)
         save(fig, "placement.png")
 
@@ -364,12 +527,12 @@ def plots(rows, ref):
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=("run", "collect", "adopt"))
+    p.add_argument("what", choices=("run", "collect", "adopt", "pack"))
     p.add_argument("--revision", help="adopt: the revision the adopted runs ran at")
     p.add_argument("--only", nargs="*")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--busy-while", type=int, nargs="*", help="PIDs of runs started before that hold a slot")
-    p.add_argument("--size", default="tiny")
+    p.add_argument("--size", choices=sorted(GEOMETRY), default="tiny")
     p.add_argument("--tend", type=float, default=1.2)
     p.add_argument("--tw0", type=float, default=0.3)
     p.add_argument("--tw1", type=float, default=1.2)
@@ -378,9 +541,12 @@ def main(argv=None):
         cmd_run(a)
     if a.what == "adopt":
         adopt(a)
+    if a.what == "pack":
+        pack(a)
+        return
     rows = collect(a)
-    ref = write_csv(rows, argv)
-    plots(rows, ref)
+    ref = write_csv(rows, argv, a.size)
+    plots(rows, ref, a.size)
 
 
 if __name__ == "__main__":
