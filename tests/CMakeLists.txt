@@ -63,11 +63,12 @@ if(MCG_HAVE_CFD)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cfd)
     set_tests_properties(${name} PROPERTIES
                          ENVIRONMENT "MCG_DEMFOAM=$<TARGET_FILE:mcgDEMFoam>;WM_PROJECT_DIR=/usr/share/openfoam;PYTHONDONTWRITEBYTECODE=1"
-                         LABELS cfd TIMEOUT 1800)
+                         LABELS cfd TIMEOUT 3600)
   endfunction()
   mcg_cfd_test(cfd.packed_bed PackedBed)
   mcg_cfd_test(cfd.settling SettlingSphere)
   mcg_cfd_test(cfd.fluidised_bed FluidisedBed)
+  mcg_cfd_test(cfd.fluidised_bed_gas FluidisedBedGas)
   mcg_cfd_test(cfd.leaving_the_mesh LeavingTheMesh)
   mcg_cfd_test(cfd.bad_input BadInput)
   mcg_cfd_test(example.wurster_generator Generator test_wurster)

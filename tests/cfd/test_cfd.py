@@ -5,8 +5,9 @@ closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
   PackedBed         pressure drop through a fixed bed against Ergun, at two velocities;
                     void-fraction conservation; momentum balance particles <-> fluid
   SettlingSphere    one sphere settling in water reaches its terminal velocity
-  FluidisedBed      pressure drop = buoyant weight / area above fluidisation, U_mf against
-                    Ergun, and the same for a bed of l = 2 grains (CG equivalence)
+  FluidisedBed      water: pressure drop = buoyant weight / area above fluidisation, U_mf
+                    against Ergun, and the same for a bed of l = 2 grains (CG equivalence)
+  FluidisedBedGas   air: a slugging bed, pressure drop and U_mf (bounded, see the class)
   LeavingTheMesh    a particle that leaves the mesh is reported, the run goes on
   BadInput          missing dictionary, a CFD step that is not a multiple of the DEM step,
                     particles outside the mesh at the start
@@ -171,63 +172,106 @@ def ergun_umf(eps, d, rho_p, rho=RHO, mu=MU, g=9.81):
     return (-a + math.sqrt(a * a + 4 * b * c)) / (2 * b)
 
 
-class FluidisedBed(unittest.TestCase):
-    """a bed of 9.5 g of 1 mm glass spheres in a 20 x 20 mm column of air, the inlet velocity
-    ramped from 0 to 0.9 m/s over 0.6 s and held to 1.2 s: below fluidisation the pressure drop follows the
-    fixed bed, above it equals the bed's buoyant weight per area. The same bed made of l = 2
-    grains (volume-based CG scaling) gives the same pressure drop and minimum fluidisation."""
+def fit_quadratic(points):
+    """least squares of y = c + a x + b x^2 over (x, y) points: (c, a, b)"""
+    n = [[sum(x ** (i + j) for x, _ in points) for j in range(3)] for i in range(3)]
+    r = [sum(y * x ** i for x, y in points) for i in range(3)]
+    for k in range(3):  # Gaussian elimination with partial pivoting
+        q = max(range(k, 3), key=lambda i: abs(n[i][k]))
+        n[k], n[q], r[k], r[q] = n[q], n[k], r[q], r[k]
+        for i in range(k + 1, 3):
+            f = n[i][k] / n[k][k]
+            n[i] = [a - f * b for a, b in zip(n[i], n[k])]
+            r[i] -= f * r[k]
+    s = [0.0, 0.0, 0.0]
+    for k in (2, 1, 0):
+        s[k] = (r[k] - sum(n[k][j] * s[j] for j in range(k + 1, 3))) / n[k][k]
+    return tuple(s)
 
-    A, H, MBED, RHOP = 4e-4, 0.08, 0.0095, 2500.0
 
-    def run_bed(self, l):
-        wd = C.prepare("fluidised_bed", {"in.liggghts": [(r"^variable l   index 1", "variable l   index %d" % l)]})
-        out = C.run(wd, timeout=2400)
+class FluidBed:
+    """A bed of 1 mm glass spheres in a 20 x 20 mm column (tests/cfd/cases/fluidised_bed), the
+    inlet velocity ramped from 0 to U_hold over 0.6 s and held. Below fluidisation the pressure
+    drop follows the fixed bed, above it equals the bed's buoyant weight per area. Measured: the
+    plateau (mean over a window of the hold), and U_mf where the fixed-bed fit meets it.
+    The fit, dp = c + a U + b U^2 over the fixed-bed part of the ramp, takes the fluid column's
+    acceleration during the ramp as the constant c (in water rho dU/dt sum h/eps, 3 % of the
+    weight; in air nothing), so that a U + b U^2 is the steady fixed-bed drop."""
+
+    A, H, RHOP = 4e-4, 0.08, 2500.0
+
+    def run_bed(self, l, rho, nu, uhold, fit, lattice, window):
+        edits = {"in.liggghts": [(r"^variable l   index 1", "variable l   index %d" % l),
+                                 (r"^variable lattice index 1", "variable lattice index %d" % lattice)]}
+        if rho != 1000.0:
+            edits["constant/transportProperties"] = [(r"^nu .*", "nu %g;" % nu), (r"^rho .*", "rho %g;" % rho)]
+            edits["0/U"] = [(r"\(0.6 \(0 0 0.03\)\) \(10 \(0 0 0.03\)\)", "(0.6 (0 0 %g)) (10 (0 0 %g))" % (uhold, uhold))]
+        if window[1] != 2.4:
+            edits["system/controlDict"] = [(r"^endTime         2.4;", "endTime %g;" % window[1]),
+                                           (r"^writeInterval   2.4;", "writeInterval %g;" % window[1])]
+        wd = C.prepare("fluidised_bed", edits)
+        out = C.run(wd, timeout=3600)
         m = re.search(r"bed mass (\S+) kg in (\d+) grains of factor \S+, top (\S+) m", out)
         mass, top = float(m.group(1)), float(m.group(3))
         path = os.path.join(wd, "postProcessing", "pin", "0", "surfaceFieldValue.dat")
-        rows = [list(map(float, l.split())) for l in open(path) if not l.startswith("#")]
-        # pressure drop of the bed: inlet pressure minus the fluid column's hydrostatic part
-        dp = [(0.9 * r[0] / 0.6, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] <= 0.6] + \
-             [(0.9, RHO * (r[1] - 9.81 * self.H)) for r in rows if r[0] > 0.6]
-        weight = mass * 9.81 * (1 - RHO / self.RHOP) / self.A
-        plateau = [p for (U, p), r in zip(dp, rows) if r[0] >= 0.7]  # held at 0.9 m/s from 0.6 s
+        rows = [list(map(float, x.split())) for x in open(path) if not x.startswith("#")]
+        # pressure drop of the bed: inlet (kinematic) pressure minus the fluid column's hydrostatic part
+        dp = [(uhold * min(r[0], 0.6) / 0.6, rho * (r[1] - 9.81 * self.H), r[0]) for r in rows]
+        weight = mass * 9.81 * (1 - rho / self.RHOP) / self.A
+        plateau = [p for U, p, t in dp if window[0] <= t <= window[1] + 1e-9]
         plateau = sum(plateau) / len(plateau)
-        # fixed-bed part: least squares of dp = a U + b U^2 for U in [0.1, 0.35]
-        fix = [(U, p) for U, p in dp if 0.1 <= U <= 0.35]
-        s11 = sum(U ** 2 for U, _ in fix); s12 = sum(U ** 3 for U, _ in fix); s22 = sum(U ** 4 for U, _ in fix)
-        t1 = sum(U * p for U, p in fix); t2 = sum(U * U * p for U, p in fix)
-        det = s11 * s22 - s12 * s12
-        a, b = (t1 * s22 - t2 * s12) / det, (s11 * t2 - s12 * t1) / det
+        c, a, b = fit_quadratic([(U, p) for U, p, t in dp if t <= 0.6 and fit[0] <= U <= fit[1]])
         umf = (-a + math.sqrt(a * a + 4 * b * plateau)) / (2 * b)
         eps0 = 1 - mass / self.RHOP / (self.A * top)
-        return dict(weight=weight, plateau=plateau, umf=umf, eps0=eps0, umf_ergun=ergun_umf(eps0, 1e-3, self.RHOP),
-                    out=out)
+        r = dict(weight=weight, plateau=plateau, umf=umf, eps0=eps0, ramp=c,
+                 umf_ergun=ergun_umf(eps0, 1e-3, self.RHOP, rho=rho, mu=rho * nu), out=out)
+        print("l=%d: plateau %.2f Pa, buoyant weight / area %.2f Pa (ratio %.4f); U_mf %.5f m/s measured, "
+              "%.5f m/s by Ergun at the initial eps %.4f (ratio %.4f); ramp term %.3f of the weight"
+              % (l, plateau, weight, plateau / weight, umf, r["umf_ergun"], eps0, umf / r["umf_ergun"], c / weight))
+        return r
+
+
+class FluidisedBed(FluidBed, unittest.TestCase):
+    """Water (rho 1000, mu 1e-3), inlet to 0.03 m/s (2 U_mf of the lattice, 3 U_mf of a random
+    packing): the bed fluidises homogeneously, as liquid-fluidised beds of glass do. Both beds
+    are the same simple cubic lattice (porosity 1 - pi/6, the same void fraction in every cell),
+    made of l = 1 or of l = 2 grains (volume-based CG scaling): the beds differ in their grains
+    only. The lattice lifts at U_mf and breaks up within about 0.5 s of the ramp's end (the
+    l = 2 bed, 1000 grains, with swings of 8 % of the weight); the plateau is the mean over
+    1.2-2.4 s."""
 
     def test_fluidisation_and_cg_equivalence(self):
-        r1 = self.run_bed(1)
-        r2 = self.run_bed(2)
-        for l, r in ((1, r1), (2, r2)):
-            print("l=%d: plateau %.2f Pa, buoyant weight / area %.2f Pa (ratio %.4f); U_mf %.3f m/s measured, "
-                  "%.3f m/s by Ergun at the initial eps %.3f" % (l, r["plateau"], r["weight"], r["plateau"] / r["weight"],
-                                                               r["umf"], r["umf_ergun"], r["eps0"]))
-            # KNOWN GAP: the plateau is 0.93 of the buoyant weight per area here (0.85 before the
-            # drag took the superficial-flux velocity), where the issue asks for 3 %: the grains
-            # in the bed-surface cells get 0.35-0.76 of their weight from the fluid (measured per
-            # layer), and the plate carries the difference. Bounded so that a broken drag or
-            # pressure force (a factor, not a few per cent) fails.
-            self.assertGreater(r["plateau"] / r["weight"], 0.9)
-            self.assertLess(r["plateau"] / r["weight"], 1.03)
-            # the measured minimum fluidisation velocity (fixed-bed fit meets the plateau) against
-            # Ergun's at the bed's own porosity (measured 0.995 and 1.002)
+        water = dict(rho=1000.0, nu=1e-6, uhold=0.03, fit=(0.002, 0.008), lattice=1, window=(1.2, 2.4))
+        r1 = self.run_bed(1, **water)
+        r2 = self.run_bed(2, **water)
+        for r in (r1, r2):
+            self.assertAlmostEqual(r["eps0"], 1 - math.pi / 6, delta=0.002)
+            # above fluidisation the pressure drop carries the bed's buoyant weight
+            self.assertLess(abs(r["plateau"] / r["weight"] - 1), 0.03)
+            # the measured minimum fluidisation velocity against Ergun's at the lattice's porosity
             self.assertLess(abs(r["umf"] / r["umf_ergun"] - 1), 0.03)
-        # CG equivalence: the l = 2 bed (volume-based drag scaling) behaves as the l = 1 bed.
-        # Its grains (2 mm, ten across the column) pack looser (eps 0.426 against 0.411 here),
-        # which by Ergun alone moves U_mf by 9 %: compare U_mf relative to Ergun's prediction at
-        # each bed's own porosity (measured 1.0068)
+        # CG equivalence: the l = 2 bed gives the l = 1 bed's pressure drop and U_mf
+        print("l=2 / l=1: plateau %.4f, U_mf %.4f" % (r2["plateau"] / r1["plateau"], r2["umf"] / r1["umf"]))
         self.assertLess(abs(r2["plateau"] / r1["plateau"] - 1), 0.03)
-        print("U_mf l=2 / l=1: %.4f direct, %.4f relative to Ergun at each porosity"
-              % (r2["umf"] / r1["umf"], (r2["umf"] / r2["umf_ergun"]) / (r1["umf"] / r1["umf_ergun"])))
-        self.assertLess(abs((r2["umf"] / r2["umf_ergun"]) / (r1["umf"] / r1["umf_ergun"]) - 1), 0.03)
+        self.assertLess(abs(r2["umf"] / r1["umf"] - 1), 0.03)
+
+
+class FluidisedBedGas(FluidBed, unittest.TestCase):
+    """Air (rho 1.2, mu 1.8e-5), 9.5 g poured at random, inlet to 0.9 m/s (1.5 U_mf): in this
+    column of 5 x 5 cells the gas-fluidised bed slugs (the pressure drop swings by 15 % of the
+    weight) and falls back on the plate, which then carries part of its weight."""
+
+    def test_gas_fluidisation(self):
+        r = self.run_bed(1, rho=1.2, nu=1.5e-5, uhold=0.9, fit=(0.1, 0.35), lattice=0, window=(0.7, 1.2))
+        # KNOWN GAP in gas: the plateau is 0.93 of the buoyant weight per area (0.957 at 1.2 m/s):
+        # the slugging bed rests on the plate part of the time, the grains in its partly filled
+        # surface cells then getting 0.35-0.76 of their weight from the fluid (measured per
+        # layer). Bounded so that a broken drag or pressure force (a factor) fails. The water
+        # bed above, which fluidises homogeneously, meets 3 %.
+        self.assertGreater(r["plateau"] / r["weight"], 0.9)
+        self.assertLess(r["plateau"] / r["weight"], 1.03)
+        # U_mf against Ergun at the poured bed's porosity (measured 0.594 against 0.597 m/s)
+        self.assertLess(abs(r["umf"] / r["umf_ergun"] - 1), 0.03)
 
 
 class LeavingTheMesh(unittest.TestCase):
