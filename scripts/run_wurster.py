@@ -170,9 +170,11 @@ def continue_run(a):
     open(series, "w").write("\n".join(keep) + "\n")
     last = [r for r in keep if r.strip() and not r.startswith("#")]
     mup0 = float(last[-1].split()[1]) if last else 0.0
+    # (the mass counted so far is not passed on: fix massflow/mesh restores its count from the
+    # restart file; an older run's mup0 setting is dropped)
     for k in ("cont", "restartfile", "mup0"):
         text = re.sub(r' "-var" "%s" "[^"]*"' % k, "", text)
-    extra = ' "-var" "cont" "1" "-var" "restartfile" "%s" "-var" "mup0" "%.12g"' % (rfile, mup0)
+    extra = ' "-var" "cont" "1" "-var" "restartfile" "%s"' % rfile
     text = re.sub(r'(liggghtsArguments\s*\([^)]*)\)', lambda mm: mm.group(1) + extra + ")", text)
     open(cp, "w").write(text)
     # later OpenFOAM times (written after the checkpoint without a restart) are removed

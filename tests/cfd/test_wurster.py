@@ -135,6 +135,13 @@ class Continue(unittest.TestCase):
         # the rows up to the checkpoint are those of the first run
         kept = [r for r in before if r[0] <= 0.1 + 1e-9]
         self.assertEqual(rows[:len(kept)], kept)
+        # and the continued rows repeat the first run's after it: the counted mass is the
+        # restored count, not counted twice (a primary weighs 6.3e-6 kg)
+        again = {round(r[0], 6): r for r in rows}
+        for r in before:
+            if 0.1 + 1e-9 < r[0] <= 0.12 + 1e-9:
+                self.assertLess(abs(again[round(r[0], 6)][1] - r[1]), 1e-6, "counted mass at t = %g" % r[0])
+                self.assertEqual(again[round(r[0], 6)][3], r[3])
         shutil.rmtree(out)
 
 

@@ -272,7 +272,7 @@ def pack(a):
                 continue
             state = "checkpoint t = %s" % found[0]
             files += ["0", "constant", "system", "meshes", found[0], os.path.join("restart", os.path.basename(found[1]))]
-            files += [n for n in os.listdir(d) if n.endswith(".in")]
+            files += [n for n in os.listdir(d) if n.endswith(".in") or n.startswith("in.")]
         arc = archive_path(a.size, v.name)
         os.makedirs(os.path.dirname(arc), exist_ok=True)
         with tarfile.open(arc + ".tmp", "w:xz") as tf:
