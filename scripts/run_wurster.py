@@ -133,8 +133,17 @@ alphaMin            0.3;
     return wd
 
 
-def latest_checkpoint(wd, tsettle):
-    """the latest OpenFOAM time folder whose LIGGGHTS restart exists: (time name, restart file)"""
+def case_tsettle(wd):
+    """the DEM-only pour time [s] a case was written with (its couplingProperties)"""
+    m = re.search(r'"-var" "tsettle" "([^"]+)"', open(os.path.join(wd, "constant", "couplingProperties")).read())
+    return float(m.group(1)) if m else 0.2
+
+
+def latest_checkpoint(wd, tsettle, older_than=0.0):
+    """the latest OpenFOAM time folder whose LIGGGHTS restart exists: (time, time name, restart
+    file); older_than [s]: only a checkpoint whose files are at least that old (a younger one
+    may still be being written by a running job)"""
+    import time
     times = []
     for d in os.listdir(wd):
         try:
@@ -146,7 +155,8 @@ def latest_checkpoint(wd, tsettle):
     for t, d in sorted(times, reverse=True):
         step = int(round((tsettle + t) / DT_DEM))
         f = os.path.join(wd, "restart", "wurster.%d.restart" % step)
-        if os.path.exists(f):
+        if os.path.exists(f) and (older_than <= 0 or time.time() - max(
+                os.path.getmtime(f), os.path.getmtime(os.path.join(wd, d))) > older_than):
             return t, d, f
     return None
 
@@ -157,9 +167,7 @@ def continue_run(a):
         sys.exit("run_wurster: --continue needs --out, the folder of an earlier run")
     cp = os.path.join(wd, "constant", "couplingProperties")
     text = open(cp).read()
-    m = re.search(r'"-var" "tsettle" "([^"]+)"', text)
-    tsettle = float(m.group(1)) if m else 0.2
-    found = latest_checkpoint(wd, tsettle)
+    found = latest_checkpoint(wd, case_tsettle(wd))
     if not found:
         sys.exit("run_wurster: no OpenFOAM time folder in %s has its LIGGGHTS restart (restart/wurster.<step>.restart)" % wd)
     t, tname, rfile = found

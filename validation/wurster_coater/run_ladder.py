@@ -74,6 +74,28 @@ class V:
         self.zone = zone  # (refinement radius, height) for the placement study
 
 
+def core_variants(zone, zone_all):
+    """no CG, CG 2/4/6, MCG 2/1, 4/2/1, 4/2, 6/3 (SDS) and the contact-law study for MCG 4/2, with
+    the paper's values; zone: the refinement cylinder (radius, height) recorded for MCG 2/1, or,
+    with zone_all, for every MCG variant"""
+    zo = zone if zone_all else None
+    vs = [
+        V("nocg", "no CG", "nocg"),
+        V("cg2", "CG 2", "cg", 2),
+        V("cg4", "CG 4", "cg", 4),
+        V("cg6", "CG 6", "cg", 6),
+        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41,
+          zone=zone),
+        V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36, zone=zo),
+        V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05, zone=zo),
+        V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017,
+          zone=zo),
+    ]
+    for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
+        vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc, zone=zo))
+    return vs
+
+
 def variants(size):
     if size == "small":
         return variants_small()
@@ -81,20 +103,7 @@ def variants(size):
     # radius 0.018 (6 mm outside the tube: the outer annulus stays coarse, as outside the
     # paper's 0.12 m cylinder) up to 0.045 (3.5 gaps above the gap), coarsening above it + 2
     # coarse grains
-    R = 0.025
-    vs = [
-        V("nocg", "no CG", "nocg"),
-        V("cg2", "CG 2", "cg", 2),
-        V("cg4", "CG 4", "cg", 4),
-        V("cg6", "CG 6", "cg", 6),
-        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41,
-          zone=(0.018, 0.045)),
-        V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36),
-        V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05),
-        V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017),
-    ]
-    for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
-        vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc))
+    vs = core_variants(GEOMETRY["tiny"]["refine"], zone_all=False)
     # zone placement: in this 0.05 m vessel the only freedom is the refinement cylinder's radius
     # and the coarsening margin; MCG 2/1 with the cylinder 4 mm outside the tube and coarsening
     # one coarse grain outside it (the outer annulus, 39 % of the bed, coarse)
@@ -110,18 +119,7 @@ def variants_small():
     placement study (paper Fig. 16 a-f, MCG 4/2) moves the cylinder's top and side towards the
     gap; its configuration (a) is the main MCG 4/2 run."""
     z = GEOMETRY["small"]["refine"]
-    vs = [
-        V("nocg", "no CG", "nocg"),
-        V("cg2", "CG 2", "cg", 2),
-        V("cg4", "CG 4", "cg", 4),
-        V("cg6", "CG 6", "cg", 6),
-        V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41, zone=z),
-        V("mcg4-2-1", "MCG 4/2/1", "mcg", 4, 2, 1, paper_res=0.09, paper_circ=0.072, paper_n=0.36, zone=z),
-        V("mcg4-2", "MCG 4/2", "mcg", 4, 0, 2, paper_res=0.126, paper_circ=0.106, paper_tdem=0.09, paper_n=0.05, zone=z),
-        V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017, zone=z),
-    ]
-    for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
-        vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc, zone=z))
+    vs = core_variants(z, zone_all=True)
     # (b) the cylinder half the bed high, coarsening around the tube above it but inside the
     # tube only above the bed (the paper: after the spray zone); (c) 1.5 gaps of the tube's
     # side; (d) both; (e) 0.9 gaps of the side; (f) 0.9 gaps of the side, 1 gap above the gap
@@ -233,28 +231,14 @@ def unpack(size, name):
     print("ladder: unpacked %s" % os.path.relpath(arc, ROOT))
 
 
-def checkpoint_to_pack(d):
-    """the latest checkpoint of run folder d (OpenFOAM time, its LIGGGHTS restart) that is at
-    least a minute old: a younger one may still be being written by the running job"""
-    import re
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
-    import run_wurster as RW
-    cp = open(os.path.join(d, "constant", "couplingProperties")).read()
-    m = re.search(r'"-var" "tsettle" "([^"]+)"', cp)
-    tsettle = float(m.group(1)) if m else 0.2
-    times = sorted((float(x), x) for x in os.listdir(d) if re.match(r"^[\d.]+$", x) and float(x) > 0)
-    for t, name in reversed(times):
-        f = os.path.join(d, "restart", "wurster.%d.restart" % int(round((tsettle + t) / RW.DT_DEM)))
-        if os.path.exists(f) and time.time() - max(os.path.getmtime(f), os.path.getmtime(os.path.join(d, name))) > 60:
-            return name, f
-    return None
-
-
 def pack(a):
-    """archive each run folder of this size (see the module's doc)"""
+    """archive each run folder of this size (see the module's doc); of a running job the latest
+    checkpoint at least a minute old"""
     import glob
     import re
     import tarfile
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    import run_wurster as RW
     for v in variants(a.size):
         d = os.path.join(run_root(a.size), v.name)
         if not os.path.isdir(d):
@@ -266,12 +250,13 @@ def pack(a):
         files += [os.path.basename(f) for f in snaps[-1:]]
         state = "finished"
         if not os.path.exists(os.path.join(d, "run.json")):
-            found = checkpoint_to_pack(d)
+            found = RW.latest_checkpoint(d, RW.case_tsettle(d), older_than=60)
             if found is None:
                 print("pack: %s has no checkpoint yet" % v.name)
                 continue
-            state = "checkpoint t = %s" % found[0]
-            files += ["0", "constant", "system", "meshes", found[0], os.path.join("restart", os.path.basename(found[1]))]
+            _, tname, rfile = found
+            state = "checkpoint t = %s" % tname
+            files += ["0", "constant", "system", "meshes", tname, os.path.join("restart", os.path.basename(rfile))]
             files += [n for n in os.listdir(d) if n.endswith(".in") or n.startswith("in.")]
         arc = archive_path(a.size, v.name)
         os.makedirs(os.path.dirname(arc), exist_ok=True)
