@@ -186,6 +186,8 @@ def cmd_run(a):
         unpack(a.size, v.name)
     todo = [v for v in variants(a.size) if (not a.only or v.name in a.only)
             and not os.path.exists(os.path.join(run_root(a.size), v.name, "run.json"))]
+    if a.only:  # in the order given: the first --jobs names start together
+        todo.sort(key=lambda v: a.only.index(v.name))
     running = []
     rev = git_revision()
     while todo or running:
@@ -514,7 +516,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=("run", "collect", "adopt", "pack"))
     p.add_argument("--revision", help="adopt: the revision the adopted runs ran at")
-    p.add_argument("--only", nargs="*")
+    p.add_argument("--only", nargs="*", help="run these variants only, in this order")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--busy-while", type=int, nargs="*", help="PIDs of runs started before that hold a slot")
     p.add_argument("--size", choices=sorted(GEOMETRY), default="tiny")
@@ -522,6 +524,10 @@ def main(argv=None):
     p.add_argument("--tw0", type=float, default=0.3)
     p.add_argument("--tw1", type=float, default=1.2)
     a = p.parse_args(argv)
+    unknown = sorted(set(a.only or []) - {v.name for v in variants(a.size)})
+    if unknown:
+        p.error("--only: no variant %s in size %s (known: %s)"
+                % (", ".join(unknown), a.size, " ".join(v.name for v in variants(a.size))))
     if a.what == "run":
         cmd_run(a)
     if a.what == "adopt":
