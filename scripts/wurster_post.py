@@ -61,18 +61,20 @@ def residence_samples(case):
     return ts, ws
 
 
-def solver_cpu(log):
-    """CPU time of the solver process (OpenFOAM's ExecutionTime), summed over the segments of a
-    run that was continued (each restarts the clock). A segment stopped after its last
-    checkpoint counts only up to the time the next segment restarted from, so that the steps
-    done twice count once. Unlike wall time it does not grow when other jobs share the machine."""
+def solver_cpu(log, clock="ExecutionTime"):
+    """CPU time of the solver process (OpenFOAM's ExecutionTime; with clock="ClockTime" its wall
+    time), summed over the segments of a run that was continued (each restarts the clock). A
+    segment stopped after its last checkpoint counts only up to the time the next segment
+    restarted from, so that the steps done twice count once. Unlike wall time, CPU time does not
+    grow when other jobs share the machine."""
+    pat = re.compile(r".*%s = ([\d.e+-]+) s" % clock)
     segs, t_now = [], None
     for line in open(log, errors="replace"):
         m = re.match(r"Time = ([\d.e+-]+)\s*$", line)
         if m:
             t_now = float(m.group(1))
             continue
-        m = re.match(r"ExecutionTime = ([\d.e+-]+) s", line)
+        m = pat.match(line)
         if m:
             e = float(m.group(1))
             if not segs or e < segs[-1][-1][1]:

@@ -4,6 +4,7 @@ refines and coarsens in its zones, counts spray-zone residence per primary and r
 time shares."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -115,6 +116,8 @@ class Continue(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stdout.decode()[-3000:])
         self.assertTrue(os.path.exists(os.path.join(out, "restart", "wurster.100000.restart")))
         before = WP.series(out)
+        log = os.path.join(out, "log.mcgDEMFoam")
+        cpu1, clock1 = WP.solver_cpu(log), WP.solver_cpu(log, clock="ClockTime")
         p = subprocess.run([sys.executable, RUN, "--continue", "--out", out, "--tend", "0.16"], stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, timeout=1500)
         text = p.stdout.decode()
@@ -142,6 +145,13 @@ class Continue(unittest.TestCase):
             if 0.1 + 1e-9 < r[0] <= 0.12 + 1e-9:
                 self.assertLess(abs(again[round(r[0], 6)][1] - r[1]), 1e-6, "counted mass at t = %g" % r[0])
                 self.assertEqual(again[round(r[0], 6)][3], r[3])
+        # the solver's CPU and clock time over both segments count the steps after 0.1 s of
+        # the first segment once: more than the second segment alone, less than both in full
+        for clock, first in (("ExecutionTime", cpu1), ("ClockTime", clock1)):
+            last = [float(x) for x in re.findall(r"%s = ([\d.e+-]+) s" % clock, open(log).read())][-1]
+            total = WP.solver_cpu(log, clock=clock)
+            self.assertGreater(total, last, clock)
+            self.assertLess(total, first + last + (0.5 if clock == "ClockTime" else 0.0), clock)  # whole seconds
         shutil.rmtree(out)
 
 

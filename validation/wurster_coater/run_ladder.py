@@ -205,8 +205,11 @@ def cmd_run(a):
             wall = time.time() - t0
             text = p.stdout.read().decode(errors="replace")
             segments = continuation_walls(out)
-            if segments:  # a continued run: the wall time of all its segments
-                wall = sum(segments)
+            if segments:  # a continued run: the solver's clock over all its segments (a segment
+                # stopped from outside, at a session's end, is not in continuations.txt)
+                sys.path.insert(0, os.path.join(ROOT, "scripts"))
+                import wurster_post as WP
+                wall = WP.solver_cpu(os.path.join(out, "log.mcgDEMFoam"), clock="ClockTime")
             cmd = variant_command(v, a, out)
             meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev, segments=len(segments) or 1,
                         command=" ".join(["python3"] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]),
