@@ -81,8 +81,8 @@ def core_variants(zone, zone_all):
     zo = zone if zone_all else None
     vs = [
         V("nocg", "no CG", "nocg"),
-        V("cg2", "CG 2", "cg", 2),
-        V("cg4", "CG 4", "cg", 4),
+        V("cg2", "CG 2", "cg", 2, paper_res=0.072, paper_circ=0.08),
+        V("cg4", "CG 4", "cg", 4, paper_res=0.267, paper_circ=0.212),
         V("cg6", "CG 6", "cg", 6),
         V("mcg2-1", "MCG 2/1", "mcg", 2, 0, 1, paper_res=0.054, paper_circ=0.03, paper_tdem=0.57, paper_n=0.41,
           zone=zone),
