@@ -506,11 +506,17 @@ def plots(rows, ref, size="tiny"):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         for r in [q for q in rows if q["name"] != "nocg"]:
             dd = max(abs(delta(r, "circulation_kg_s")), abs(delta(r, "mean_residence_s")))
-            ax.plot(r["cpu_s"] / ref["cpu_s"], dd, "o")
-            ax.annotate(r["v"].label, (r["cpu_s"] / ref["cpu_s"], dd), fontsize=6)
+            # a run that blocks (|delta| of 1, or a plug's residence far above) is drawn at 1
+            x, label = r["cpu_s"] / ref["cpu_s"], r["v"].label
+            if dd > 1.0:
+                label += " (%.1f)" % dd
+            ax.plot(x, min(dd, 1.0), "^" if dd >= 0.999 else "o")
+            ax.annotate(label, (x, min(dd, 1.0)), fontsize=6)
         ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(top=1.5)
         ax.set_xlabel("DEM-CFD time / no CG")
-        ax.set_ylabel("max |delta| (residence, circulation)")
+        ax.set_ylabel("max |delta| (residence, circulation); blocked: 1")
         save(fig, "accuracy_cost.png")
 
 
