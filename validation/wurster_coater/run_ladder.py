@@ -207,8 +207,6 @@ def cmd_run(a):
             segments = continuation_walls(out)
             if segments:  # a continued run: the solver's clock over all its segments (a segment
                 # stopped from outside, at a session's end, is not in continuations.txt)
-                sys.path.insert(0, os.path.join(ROOT, "scripts"))
-                import wurster_post as WP
                 wall = WP.solver_cpu(os.path.join(out, "log.mcgDEMFoam"), clock="ClockTime")
             cmd = variant_command(v, a, out)
             meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev, segments=len(segments) or 1,
@@ -242,8 +240,7 @@ def pack(a):
     import glob
     import re
     import tarfile
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
-    import run_wurster as RW
+    import run_wurster as RW  # scripts/ is on the path (see the imports)
     for v in variants(a.size):
         d = os.path.join(run_root(a.size), v.name)
         if not os.path.isdir(d):
@@ -284,8 +281,7 @@ def continuation_walls(out):
 
 def adopt(a):
     """write run.json for runs that finished without this driver watching them (it was
-    stopped while they ran): wall time = the solver's last ClockTime"""
-    import re
+    stopped while they ran): wall time = the solver's clock over its segments"""
     rev = git_revision()
     for v in variants(a.size):
         d = os.path.join(run_root(a.size), v.name)
@@ -296,15 +292,15 @@ def adopt(a):
         if "\nEnd\n" not in text:
             print("adopt: %s has not finished" % v.name)
             continue
-        clock = [float(x) for x in re.findall(r"ClockTime = ([\d.e+-]+) s", text)]
+        wall = WP.solver_cpu(log, clock="ClockTime")
         cmd = ["python3", "scripts/run_wurster.py", "--size", a.size, "--mode", v.mode, "--l", str(v.l), "--lmid",
                str(v.lmid), "--lmin", str(v.lmin), "--law", v.law, "--tend", str(a.tend), "--tw0", str(a.tw0),
                "--tw1", str(a.tw1), "--out", os.path.relpath(d, ROOT)] + sum((["--set", s_] for s_ in v.sets), [])
-        meta = dict(name=v.name, wall_s=clock[-1], rc=0, revision=a.revision or rev, command=" ".join(cmd),
+        meta = dict(name=v.name, wall_s=wall, rc=0, revision=a.revision or rev, command=" ".join(cmd),
                     finished=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(log))),
                     tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size, note="adopted: the driver was stopped while it ran")
         json.dump(meta, open(os.path.join(d, "run.json"), "w"), indent=1)
-        print("adopt: %s (%.0f s)" % (v.name, clock[-1]))
+        print("adopt: %s (%.0f s)" % (v.name, wall))
 
 
 def collect(a):
