@@ -454,35 +454,51 @@ def plots(rows, ref, size="tiny"):
         ax.legend(fontsize=7)
     save(fig, "deviation.png")
 
-    # contact scaling laws for MCG 4/2 (Fig. 15)
+    def circ_err(r):
+        """standard error of delta circulation: the run's and the reference's block errors"""
+        if not ref or "circulation_err" not in r or "circulation_err" not in ref:
+            return float("nan")
+        q = r["circulation_kg_s"] / ref["circulation_kg_s"]
+        return math.hypot(r["circulation_err"], q * ref["circulation_err"]) / ref["circulation_kg_s"]
+
+    # contact scaling laws for MCG 4/2 (Fig. 15): both measures, ours beside the paper's
     laws = [r for r in rows if r["name"] == "mcg4-2"] + [r for r in rows if r["v"].group == "laws"]
     if laws:
-        fig, ax = plt.subplots(figsize=(5, 3.5))
+        fig, axes = plt.subplots(1, 2, figsize=(9, 3.5))
         x = np.arange(len(laws))
-        ax.bar(x - 0.2, [delta(r, "circulation_kg_s") for r in laws], 0.4, label="this reduced case")
-        ax.bar(x + 0.2, [r["v"].paper_circ or 0 for r in laws], 0.4, color="0.6", label="paper (|delta|)")
-        ax.set_xticks(x)
-        ax.set_xticklabels([r["v"].law for r in laws])
-        ax.axhline(0, color="k", lw=0.6)
-        ax.set_ylabel("delta circulating mass flow")
-        ax.set_title("MCG 4/2: contact scaling")
-        ax.legend(fontsize=7)
+        for ax, key, pk, title in ((axes[0], "mean_residence_s", "paper_res", "mean residence time"),
+                                   (axes[1], "circulation_kg_s", "paper_circ", "circulating mass flow")):
+            err = [circ_err(r) for r in laws] if key == "circulation_kg_s" else None
+            ax.bar(x - 0.2, [delta(r, key) for r in laws], 0.4, yerr=err, capsize=3, label="this reduced case")
+            ax.bar(x + 0.2, [getattr(r["v"], pk) or 0 for r in laws], 0.4, color="0.6", label="paper (|delta|)")
+            ax.set_xticks(x)
+            ax.set_xticklabels([r["v"].law for r in laws])
+            ax.axhline(0, color="k", lw=0.6)
+            ax.set_ylabel("delta vs no CG")
+            ax.set_title("MCG 4/2 contact scaling: " + title, fontsize=9)
+            ax.legend(fontsize=7)
         save(fig, "laws.png")
 
     # zone placement (Fig. 17)
     base = "mcg4-2" if size == "small" else "mcg2-1"  # the variant whose zones the study moves
     pl = [r for r in rows if r["v"].zone and (r["v"].group == "placement" or r["v"].name == base)]
     if pl:
-        fig, ax = plt.subplots(figsize=(5, 3.5))
-        ax.plot([zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl], [delta(r, "circulation_kg_s") for r in pl], "o", label="circulation")
-        ax.plot([zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl], [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
+        fig, ax = plt.subplots(figsize=(5.5, 3.8))
+        dist = [zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl]
+        ax.errorbar(dist, [delta(r, "circulation_kg_s") for r in pl], yerr=[circ_err(r) for r in pl], fmt="o",
+                    capsize=3, label="circulation")
+        ax.plot(dist, [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
+        if size == "small":
+            ax.plot(dist, [-r["v"].paper_circ if r["v"].paper_circ is not None else float("nan") for r in pl], "x",
+                    color="0.4", label="paper circulation (-|delta|)")
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
         ax.set_ylabel("delta vs no CG")
         ax.set_title("%s: zone placement" % ("MCG 4/2" if size == "small" else "MCG 2/1"))
-        for r in pl:
-            ax.annotate("entities %.2f" % (r["entities_mean"] / ref["entities_mean"]) if ref else "",
-                        (zone_distance(*r["v"].zone, **zone_geometry(size)), delta(r, "circulation_kg_s")), fontsize=6)
+        for d, r in zip(dist, pl):
+            name = r["name"].rsplit("-z", 1)[1] if "-z" in r["name"] else ("a" if size == "small" else "")
+            ax.annotate("(%s) entities %.3f" % (name, r["entities_mean"] / ref["entities_mean"]) if ref else name,
+                        (d, delta(r, "circulation_kg_s")), fontsize=6, xytext=(4, 2), textcoords="offset points")
         ax.legend(fontsize=7)
         save(fig, "placement.png")
 
