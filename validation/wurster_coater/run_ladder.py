@@ -50,6 +50,7 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import wurster_post as WP  # noqa: E402
 
 GAP = 0.01
+PAPER_PLACEMENT_A = 0.09  # the paper's Fig. 17, configuration (a), circulation |delta|
 # per size: vessel radius, tube outer radius, the generator's refinement cylinder (radius, height)
 GEOMETRY = {"tiny": dict(R=0.025, ro=0.012, refine=(0.018, 0.045)),
             "small": dict(R=0.04, ro=0.017, refine=(0.04, 0.05))}
@@ -489,7 +490,8 @@ def plots(rows, ref, size="tiny"):
                     capsize=3, label="circulation")
         ax.plot(dist, [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
         if size == "small":
-            ax.plot(dist, [-r["v"].paper_circ if r["v"].paper_circ is not None else float("nan") for r in pl], "x",
+            # the paper's Fig. 17: (a) 0.09; its main-ladder MCG 4/2 (0.106) is its configuration (c)
+            ax.plot(dist, [-(PAPER_PLACEMENT_A if r["name"] == base else r["v"].paper_circ) for r in pl], "x",
                     color="0.4", label="paper circulation (-|delta|)")
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
