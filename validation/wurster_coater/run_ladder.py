@@ -518,14 +518,28 @@ def plots(rows, ref, size="tiny"):
         ax.legend(fontsize=7)
         save(fig, "cost.png")
         fig, ax = plt.subplots(figsize=(5.5, 4))
+        # the main ladder labelled, one colour per run; the MCG 4/2 studies (laws, placement) as
+        # grey markers with a short tag, since they sit in one cluster around MCG 4/2
+        marker = {"laws": "s", "placement": "D"}
         for r in [q for q in rows if q["name"] != "nocg"]:
             dd = max(abs(delta(r, "circulation_kg_s")), abs(delta(r, "mean_residence_s")))
             # a run that blocks (|delta| of 1, or a plug's residence far above) is drawn at 1
             x, label = r["cpu_s"] / ref["cpu_s"], r["v"].label
             if dd > 1.0:
                 label += " (%.1f)" % dd
-            ax.plot(x, min(dd, 1.0), "^" if dd >= 0.999 else "o")
-            ax.annotate(label, (x, min(dd, 1.0)), fontsize=6)
+            if r["v"].group == "main":
+                ax.plot(x, min(dd, 1.0), "^" if dd >= 0.999 else "o")
+                ax.annotate(label, (x, min(dd, 1.0)), fontsize=6, xytext=(4, 2), textcoords="offset points")
+            else:
+                tag = r["v"].law if r["v"].group == "laws" else r["name"].rsplit("-z", 1)[-1]
+                ax.plot(x, min(dd, 1.0), marker.get(r["v"].group, "x"), color="0.55", ms=4)
+                ax.annotate(tag, (x, min(dd, 1.0)), fontsize=5, color="0.4", xytext=(-8, -7),
+                            textcoords="offset points")
+        for g, m in marker.items():
+            if any(r["v"].group == g for r in rows):
+                ax.plot([], [], m, color="0.55", ms=4, label="MCG 4/2 " + ("contact laws" if g == "laws" else "zone placement"))
+        if any(r["v"].group in marker for r in rows):
+            ax.legend(fontsize=6, loc="lower left")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_ylim(top=1.5)
