@@ -123,10 +123,16 @@ def variants_small():
     vs = core_variants(z, zone_all=True)
     # (b) the cylinder half the bed high, coarsening around the tube above it but inside the
     # tube only above the bed (the paper: after the spray zone); (c) 1.5 gaps of the tube's
-    # side; (d) both; (e) 0.9 gaps of the side; (f) 0.9 gaps of the side, 1 gap above the gap
+    # side; (d) both; (e) 0.9 gaps of the side; (f) 0.9 gaps of the side, 1 gap above the gap.
+    # A narrower cylinder coarsens the outer ring, beyond half a coarse grain (4 mm) outside it
+    # (cmargin 0.5; with the default 2 coarse grains the ring would lie outside the vessel for
+    # every radius here and the cylinder's side would change nothing: the bed is poured at
+    # lmin), while the coarsening height stays 2 coarse grains above the cylinder (zc).
     for name, rz, hz, paper in (("b", 0.04, 0.03, 0.108), ("c", 0.032, 0.05, 0.106), ("d", 0.032, 0.03, 0.118),
                                 ("e", 0.026, 0.05, 0.139), ("f", 0.026, 0.02, 0.166)):
         sets = ["refr=%g" % rz, "refh=%g" % hz]
+        if rz < GEOMETRY["small"]["R"] - 1e-9:
+            sets += ["cmargin=0.5", "zc=%g" % (hz + 2 * 0.008)]
         if hz < z[1]:
             sets.append("zct=%g" % (z[1] + 0.008))
         vs.append(V("mcg4-2-z" + name, "MCG 4/2 (%s)" % name, "mcg", 4, 0, 2, sets=sets, group="placement",
