@@ -490,24 +490,33 @@ def plots(rows, ref, size="tiny"):
     base = "mcg4-2" if size == "small" else "mcg2-1"  # the variant whose zones the study moves
     pl = [r for r in rows if r["v"].zone and (r["v"].group == "placement" or r["v"].name == base)]
     if pl:
-        fig, ax = plt.subplots(figsize=(5.5, 3.8))
+        # two panels: the circulation (with the paper's) and the residence time, whose plugs
+        # (x 10) would flatten the circulation on one axis
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 3.8))
         dist = [zone_distance(*r["v"].zone, **zone_geometry(size)) for r in pl]
         ax.errorbar(dist, [delta(r, "circulation_kg_s") for r in pl], yerr=[circ_err(r) for r in pl], fmt="o",
-                    capsize=3, label="circulation")
-        ax.plot(dist, [delta(r, "mean_residence_s") for r in pl], "s", label="residence")
+                    capsize=3, label="this reduced case")
+        ax2.plot(dist, [delta(r, "mean_residence_s") for r in pl], "s", color="C1", label="this reduced case")
         if size == "small":
             # the paper's Fig. 17: (a) 0.09; its main-ladder MCG 4/2 (0.106) is its configuration (c)
             ax.plot(dist, [-(PAPER_PLACEMENT_A if r["name"] == base else r["v"].paper_circ) for r in pl], "x",
-                    color="0.4", label="paper circulation (-|delta|)")
-        ax.axhline(0, color="k", lw=0.6)
-        ax.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
-        ax.set_ylabel("delta vs no CG")
-        ax.set_title("%s: zone placement" % ("MCG 4/2" if size == "small" else "MCG 2/1"))
+                    color="0.4", label="paper (-|delta|)")
+        title = "MCG 4/2" if size == "small" else "MCG 2/1"
+        for a_, what in ((ax, "circulating mass flow"), (ax2, "mean residence time")):
+            a_.axhline(0, color="k", lw=0.6)
+            a_.set_xlabel("refinement zone boundary upstream of the gap [gap sizes]")
+            a_.set_ylabel("delta vs no CG")
+            a_.set_title("%s zone placement: %s" % (title, what), fontsize=9)
+            a_.legend(fontsize=7)
+        ax2.set_yscale("symlog", linthresh=1.0)
         for d, r in zip(dist, pl):
             name = r["name"].rsplit("-z", 1)[1] if "-z" in r["name"] else ("a" if size == "small" else "")
-            ax.annotate("(%s) entities %.3f" % (name, r["entities_mean"] / ref["entities_mean"]) if ref else name,
-                        (d, delta(r, "circulation_kg_s")), fontsize=6, xytext=(4, 2), textcoords="offset points")
-        ax.legend(fontsize=7)
+            lab = "(%s) %.3f" % (name, r["entities_mean"] / ref["entities_mean"]) if ref else name
+            ax.annotate(lab, (d, delta(r, "circulation_kg_s")), fontsize=6, xytext=(4, 2 + 8 * (name in "df")),
+                        textcoords="offset points")
+            ax2.annotate("(%s)" % name, (d, delta(r, "mean_residence_s")), fontsize=6, xytext=(4, 2),
+                         textcoords="offset points")
+        ax.text(0.02, 0.02, "label: (configuration) entities / no CG", transform=ax.transAxes, fontsize=6)
         save(fig, "placement.png")
 
     # cost (Fig. 18) and accuracy against cost
