@@ -68,11 +68,12 @@ def result_dir(size):
 
 class V:
     def __init__(self, name, label, mode, l=1, lmid=0, lmin=1, law="sds", sets=(), group="main",
-                 paper_res=None, paper_circ=None, paper_tdem=None, paper_n=None, zone=None):
+                 paper_res=None, paper_circ=None, paper_tdem=None, paper_n=None, zone=None, config=""):
         self.name, self.label, self.mode, self.l, self.lmid, self.lmin, self.law = name, label, mode, l, lmid, lmin, law
         self.sets, self.group = list(sets), group
         self.paper_res, self.paper_circ, self.paper_tdem, self.paper_n = paper_res, paper_circ, paper_tdem, paper_n
         self.zone = zone  # (refinement radius, height) for the placement study
+        self.config = config  # its configuration's tag in the figures (the paper's a-f)
 
 
 def core_variants(zone, zone_all):
@@ -121,6 +122,8 @@ def variants_small():
     gap; its configuration (a) is the main MCG 4/2 run."""
     z = GEOMETRY["small"]["refine"]
     vs = core_variants(z, zone_all=True)
+    next(v for v in vs if v.name == "mcg4-2").config = "a"
+    dcoarse = 4 * 0.002  # an l = 4 grain
     # (b) the cylinder half the bed high, coarsening around the tube above it but inside the
     # tube only above the bed (the paper: after the spray zone); (c) 1.5 gaps of the tube's
     # side; (d) both; (e) 0.9 gaps of the side; (f) 0.9 gaps of the side, 1 gap above the gap.
@@ -132,11 +135,11 @@ def variants_small():
                                 ("e", 0.026, 0.05, 0.139), ("f", 0.026, 0.02, 0.166)):
         sets = ["refr=%g" % rz, "refh=%g" % hz]
         if rz < GEOMETRY["small"]["R"] - 1e-9:
-            sets += ["cmargin=0.5", "zc=%g" % (hz + 2 * 0.008)]
+            sets += ["cmargin=0.5", "zc=%g" % (hz + 2 * dcoarse)]
         if hz < z[1]:
-            sets.append("zct=%g" % (z[1] + 0.008))
+            sets.append("zct=%g" % (z[1] + dcoarse))
         vs.append(V("mcg4-2-z" + name, "MCG 4/2 (%s)" % name, "mcg", 4, 0, 2, sets=sets, group="placement",
-                    paper_circ=paper, zone=(rz, hz)))
+                    paper_circ=paper, zone=(rz, hz), config=name))
     return vs
 
 
@@ -510,9 +513,9 @@ def plots(rows, ref, size="tiny"):
             a_.legend(fontsize=7)
         ax2.set_yscale("symlog", linthresh=1.0)
         for d, r in zip(dist, pl):
-            name = r["name"].rsplit("-z", 1)[1] if "-z" in r["name"] else ("a" if size == "small" else "")
+            name = r["v"].config
             lab = "(%s) %.3f" % (name, r["entities_mean"] / ref["entities_mean"]) if ref else name
-            ax.annotate(lab, (d, delta(r, "circulation_kg_s")), fontsize=6, xytext=(4, 2 + 8 * (name in "df")),
+            ax.annotate(lab, (d, delta(r, "circulation_kg_s")), fontsize=6, xytext=(4, 2 + 8 * (name in ("d", "f"))),
                         textcoords="offset points")
             ax2.annotate("(%s)" % name, (d, delta(r, "mean_residence_s")), fontsize=6, xytext=(4, 2),
                          textcoords="offset points")
@@ -546,7 +549,7 @@ def plots(rows, ref, size="tiny"):
                 ax.plot(x, min(dd, 1.0), "^" if dd >= 0.999 else "o")
                 ax.annotate(label, (x, min(dd, 1.0)), fontsize=6, xytext=(4, 2), textcoords="offset points")
             else:
-                tag = r["v"].law if r["v"].group == "laws" else r["name"].rsplit("-z", 1)[-1]
+                tag = r["v"].law if r["v"].group == "laws" else (r["v"].config or r["name"])
                 ax.plot(x, min(dd, 1.0), marker.get(r["v"].group, "x"), color="0.55", ms=4)
                 ax.annotate(tag, (x, min(dd, 1.0)), fontsize=5, color="0.4", xytext=(-8, -7),
                             textcoords="offset points")
