@@ -83,17 +83,21 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
   }
   const std::vector<std::pair<int, int>> pairs = mcg::pair_nearest(cand);
 
-  const double w_scale = 1.0 / (2.0 * std::cbrt(2.0));
   for (const std::pair<int, int> &pr : pairs) {
     const int a = index[pr.first], b = index[pr.second];  // a: the lower tag, processed first
     const double ma = atom->rmass[a], mb = atom->rmass[b], m = ma + mb;
     const double xa[3] = {atom->x[a][0], atom->x[a][1], atom->x[a][2]};
+    const double l = mcg::bundled_factor(factor_->factor()[a]);
+    // the paper's rule w = (w1 + w2) / (2 cbrt 2) holds at the regular size; growth from a's
+    // radius keeps I omega, so the grain is born (r_reg / r_a)^2 faster
+    const double r_reg = 0.5 * l * factor_->primary_diameter(atom->type[a]);
+    const double ra = atom->radius[a];
+    const double w_scale = 1.0 / (2.0 * std::cbrt(2.0)) * (r_reg / ra) * (r_reg / ra);
     double v[3], w[3];
     for (int d = 0; d < 3; ++d) {
       v[d] = (ma * atom->v[a][d] + mb * atom->v[b][d]) / m;
       w[d] = (atom->omega[a][d] + atom->omega[b][d]) * w_scale;
     }
-    const double l = mcg::bundled_factor(factor_->factor()[a]);
     e.create_merged(a, b, xa, atom->radius[a], l, v, w);
     e.remove(a);
     e.remove(b);

@@ -19,13 +19,8 @@
 #include "neighbor.h"
 #include "neigh_list.h"
 #include "pair.h"
-#include "fix_wall_gran.h"
-#include "fix_mesh_surface.h"
-#include "fix_neighlist_mesh.h"
-#include "primitive_wall.h"
-#include "tri_mesh.h"
 
-#include "growth.h"
+#include "mcg_growth.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -50,26 +45,25 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   unit_only_caller_(NULL),
   level_(NULL),
   nmax_level_(0),
-  tally_step_(-1),
   growth_(0.0),
-  growth_steps_(1),
-  reneigh_gap_(10),
-  lost_error_(false),
-  tag_floor_(0),
-  deleted_by_outlets_(0.0),
-  t_growth_(0.0),
-  t_run_start_(0.0),
-  ngrow_global_(0),
-  walls_dirty_(true),
-  max_overlap_ratio_(0.0),
+  growth_unit_(NULL),
+    lost_error_(false),
   n_cg_models_(0),
+  pair_table_(NULL),
   nrefine_(0),
   ncoarsen_(0),
+  tag_floor_(0),
+  deleted_by_outlets_(0.0),
+  t_run_start_(0.0),
+  tally_step_(-1),
   n_entities_(0.0),
   n_represented_(0.0),
   n_shrunk_(0.0),
-  overlap_ratio_all_(0.0)
+  overlap_ratio_all_(0.0),
+  growth_work_all_(0.0)
 {
+  LIGGGHTS_MCG::Growth::Settings gs;
+  bool have_rate = false;
   if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
   if (igroup != 0)
@@ -111,8 +105,8 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_steps") == 0) {
       if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_steps' needs a number of steps");
-      growth_steps_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (growth_steps_ < 1) {
+      gs.steps = force->inumeric(FLERR, arg[iarg + 1]);
+      if (gs.steps < 1) {
         char msg[200];
         snprintf(msg, sizeof msg, "'growth_steps' must be >= 1, got '%s'", arg[iarg + 1]);
         error->fix_error(FLERR, this, msg);
@@ -120,12 +114,31 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
       if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_reneighbor' needs a number of steps");
-      reneigh_gap_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (reneigh_gap_ < 1) {
+      gs.reneigh_gap = force->inumeric(FLERR, arg[iarg + 1]);
+      if (gs.reneigh_gap < 1) {
         char msg[200];
         snprintf(msg, sizeof msg, "'growth_reneighbor' must be >= 1, got '%s'", arg[iarg + 1]);
         error->fix_error(FLERR, this, msg);
       }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_rule") == 0) {
+      if (iarg + 1 >= narg || !mcg::parse_growth_rule(arg[iarg + 1], gs.rule)) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "keyword 'growth_rule' expects 'relax' or 'threshold', got '%s'",
+                 iarg + 1 < narg ? arg[iarg + 1] : "");
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_rate") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_rate' needs a value");
+      gs.rate = force->numeric(FLERR, arg[iarg + 1]);
+      if (!(gs.rate > 0.0 && gs.rate <= 1.0)) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'growth_rate' is a fraction of the diameter per collision time in (0, 1], got '%s'",
+                 arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      have_rate = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "lost") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "warn") && strcmp(arg[iarg + 1], "error")))
@@ -143,11 +156,19 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
   if (!have_dp) error->fix_error(FLERR, this, "keyword 'dp' (primary particle diameter per type) is required");
+  if (growth_ > 0.0) {
+    gs.threshold = growth_;
+    if (!have_rate) gs.rate = growth_;  // relax: the threshold overlap per collision time
+    if (gs.rule == mcg::GrowthRule::Threshold) gs.rate = -1.0;
+    growth_unit_ = new LIGGGHTS_MCG::Growth(lmp, this, gs);
+  } else if (have_rate || gs.steps > 1) {
+    error->fix_error(FLERR, this, "'growth_rate' and 'growth_steps' need 'growth <threshold>'");
+  }
 
   min_mass_.assign((ntypes + 1) * max_levels_, 0.0);
   count_.assign(max_levels_, 0.0);
@@ -163,9 +184,9 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
     next_reneighbor = -1;
   }
 
-  // thermo: f_ID[1..9]; f_ID[level][1..3]
+  // thermo: f_ID[1..10]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 9;
+  size_vector = 10;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;
@@ -180,6 +201,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 FixMcgFactor::~FixMcgFactor()
 {
   memory->destroy(level_);
+  delete growth_unit_;
 }
 
 /* ----------------------------------------------------------------------
@@ -215,12 +237,7 @@ void FixMcgFactor::init()
   if (growth_ > 0.0) {
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
-    primitive_walls_.clear();
-    for (int k = 0; k < modify->nfix; ++k)
-      if (strncmp(modify->fix[k]->style, "wall/gran", 9) == 0) {
-        FixWallGran *w = static_cast<FixWallGran *>(modify->fix[k]);
-        if (!w->is_mesh_wall() && w->primitiveWall()) primitive_walls_.push_back(w->primitiveWall());
-      }
+    growth_unit_->init();
     if (neighbor->delay > 0 || neighbor->every > 1 || !neighbor->dist_check)
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
@@ -245,128 +262,23 @@ void FixMcgFactor::count_operations(const char *what, bigint n)
 }
 
 /* ----------------------------------------------------------------------
-   growth: after each neighbour build, the local shrunk entities and their neighbours
+   growth (mcg_growth.cpp): after each neighbour build, the local shrunk entities and their
+   neighbours; at the end of each step one growth step, then the ghosts get the new radii
 ------------------------------------------------------------------------- */
 
-void FixMcgFactor::setup_pre_force(int) { collect_growers(); }
+void FixMcgFactor::setup_pre_force(int) { growth_unit_->collect(); }
 
 void FixMcgFactor::pre_force(int)
 {
-  if (neighbor->ago != 0) return;
-  const double t0 = MPI_Wtime();
-  collect_growers();
-  t_growth_ += MPI_Wtime() - t0;
+  if (neighbor->ago == 0) growth_unit_->collect();
 }
 
-void FixMcgFactor::collect_growers()
-{
-  const int nlocal = atom->nlocal;
-  const double *const radius = atom->radius;
-  grow_.clear();
-  for (int i = 0; i < nlocal; ++i)
-    if (radius[i] < regular_radius(i) * (1.0 - 1e-12)) grow_.push_back(i);
-  bigint mine = grow_.size();
-  MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  grow_nb_.assign(grow_.size(), std::vector<int>());
-  grow_tri_.assign(grow_.size(), std::vector<TriRef>());
-  grow_hold_.resize(4 * grow_.size());
-  walls_dirty_ = true;
-  max_overlap_ratio_ = 0.0;
-  if (grow_.empty()) return;
-
-  std::vector<int> slot(nlocal, -1);
-  for (size_t k = 0; k < grow_.size(); ++k) {
-    slot[grow_[k]] = (int)k;
-    for (int d = 0; d < 3; ++d) grow_hold_[4 * k + d] = atom->x[grow_[k]][d];
-    grow_hold_[4 * k + 3] = radius[grow_[k]];
-  }
-  // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks
-  NeighList *list = force->pair->list;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *const jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (slot[i] >= 0) grow_nb_[slot[i]].push_back(j);
-      if (j < nlocal && slot[j] >= 0) grow_nb_[slot[j]].push_back(i);
-    }
-  }
-}
-
-/* mesh triangles near each grower, from the walls' own neighbour lists (built in pre_force) */
-void FixMcgFactor::collect_wall_neighbours()
-{
-  walls_dirty_ = false;
-  const int nlocal = atom->nlocal;
-  std::vector<int> slot(nlocal, -1);
-  for (size_t k = 0; k < grow_.size(); ++k) slot[grow_[k]] = (int)k;
-  for (int f = 0; f < modify->nfix; ++f) {
-    if (strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
-    FixWallGran *w = static_cast<FixWallGran *>(modify->fix[f]);
-    if (!w->is_mesh_wall()) continue;
-    for (int m = 0; m < w->n_meshes(); ++m) {
-      FixMeshSurface *mesh = w->mesh_list()[m];
-      FixNeighlistMesh *nl = mesh->meshNeighlist();
-      if (!nl) continue;
-      const int ntri = mesh->triMesh()->sizeLocal() + mesh->triMesh()->sizeGhost();
-      for (int t = 0; t < ntri; ++t) {
-        const std::vector<int> &c = nl->get_contact_list(t);
-        for (size_t q = 0; q < c.size(); ++q)
-          if (c[q] < nlocal && slot[c[q]] >= 0) grow_tri_[slot[c[q]]].push_back(TriRef{mesh, t});
-      }
-    }
-  }
-}
-
-/* each shrunk entity grows, in one jump, as far as the overlap threshold and the skin allow */
 void FixMcgFactor::end_of_step()
 {
-  if (ngrow_global_ == 0) return;
-  const double t0 = MPI_Wtime();
-  int skin_used = 0;
-  if (walls_dirty_) collect_wall_neighbours();
-  double **const x = atom->x;
-  double *const radius = atom->radius;
-  const double half_skin = 0.5 * neighbor->skin;
-  double ratio = 0.0;
-  for (size_t k = 0; k < grow_.size(); ++k) {
-    const int i = grow_[k];
-    const double r = radius[i], r_reg = regular_radius(i);
-    if (r >= r_reg) continue;
-    mcg::GrowthLimit g(r, r_reg, growth_);
-    for (int j : grow_nb_[k]) {
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), radius[j], radius[j] < regular_radius(j) * (1.0 - 1e-12));
-    }
-    double delta[3];
-    for (PrimitiveWall *pw : primitive_walls_) g.wall(pw->resolveContact(x[i], r, delta) + r);
-    for (const TriRef &t : grow_tri_[k]) {
-      int barysign;
-      g.wall(t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r);
-    }
-    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
-    const double *h = &grow_hold_[4 * k];
-    const double disp = std::sqrt((x[i][0] - h[0]) * (x[i][0] - h[0]) + (x[i][1] - h[1]) * (x[i][1] - h[1]) +
-                                  (x[i][2] - h[2]) * (x[i][2] - h[2]));
-    const double budget = h[3] + half_skin - disp - r;
-    g.cap(budget);
-    if (growth_steps_ > 1) g.cap(r_reg / growth_steps_);
-    radius[i] = g.radius();
-    // the skin left limited this jump: re-neighbour so that growth can go on
-    if (radius[i] < r_reg && radius[i] >= r + budget - 1e-15 * r_reg) skin_used = 1;
-    ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
-  }
-  max_overlap_ratio_ = ratio;
-  // collective (ngrow_global_ is the same on all ranks): ghosts get the new radii, and the
-  // neighbour lists are rebuilt where growth ran into the skin, but no sooner than
-  // growth_reneighbor steps after the last build: in a flowing bed some grower is always at
-  // its skin, and a build every step would cost more than the whole growth
-  int any = 0;
-  MPI_Allreduce(&skin_used, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any && neighbor->ago + 1 >= reneigh_gap_) next_reneighbor = update->ntimestep + 1;
+  bool reneighbor = false;
+  if (!growth_unit_->step(&reneighbor)) return;
+  if (reneighbor) next_reneighbor = update->ntimestep + 1;
   comm->forward_comm_fix(this);
-  t_growth_ += MPI_Wtime() - t0;
 }
 
 int FixMcgFactor::pack_comm(int n, int *list, double *buf, int, int *)
@@ -388,7 +300,7 @@ void FixMcgFactor::setup(int)
 {
   tally_step_ = -1;  // atoms may have been deleted or created between runs at the same step
   refresh(true);
-  t_growth_ = 0.0;
+  if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
 }
 
@@ -396,12 +308,15 @@ void FixMcgFactor::post_run()
 {
   if (growth_ <= 0.0) return;
   const double total = MPI_Wtime() - t_run_start_;
-  double t = 0.0;
-  MPI_Allreduce(&t_growth_, &t, 1, MPI_DOUBLE, MPI_MAX, world);
+  double t = 0.0, tl = growth_unit_->seconds();
+  const double w = growth_unit_->work();
+  MPI_Allreduce(&tl, &t, 1, MPI_DOUBLE, MPI_MAX, world);
   if (comm->me == 0 && total > 0.0) {
-    char line[300];
-    snprintf(line, sizeof line, "mcg/factor %s: %.3g s in growth (%.2f%% of the run); %ld refinements, %ld coarsenings so far",
-             id, t, 100.0 * t / total, (long)nrefine_, (long)ncoarsen_);
+    char line[400];
+    snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run), work done by "
+             "growth %.4g J; %ld refinements, %ld coarsenings so far",
+             id, mcg::growth_rule_name(growth_unit_->settings().rule), t, 100.0 * t / total, w, (long)nrefine_,
+             (long)ncoarsen_);
     mcg_log_line(screen, logfile, line);
   }
 }
@@ -585,10 +500,10 @@ void FixMcgFactor::grow_level(int n)
 void FixMcgFactor::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double buf[3] = {2.0, (double)nrefine_, (double)ncoarsen_};
-  int n = 3 * sizeof(double);
+  double buf[4] = {3.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0};
+  int n = 4 * sizeof(double);
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(buf, sizeof(double), 3, fp);
+  fwrite(buf, sizeof(double), 4, fp);
 }
 
 void FixMcgFactor::restart(char *buf)
@@ -598,6 +513,7 @@ void FixMcgFactor::restart(char *buf)
     nrefine_ = (bigint)d[1];
     ncoarsen_ = (bigint)d[2];
   }
+  if ((int)d[0] >= 3 && growth_unit_) growth_unit_->set_work(d[3]);
 }
 
 /* ----------------------------------------------------------------------
@@ -605,7 +521,8 @@ void FixMcgFactor::restart(char *buf)
    vector: 1 entities, 2 represented primary particles (sum of l^3), 3 levels,
            4 smallest factor present, 5 largest factor present, 6 entities still shrunk,
            7 refinements so far, 8 coarsenings so far, 9 largest overlap ratio of a growing
-           entity at the last step (overlap / its diameter, global maximum)
+           entity at the last step (overlap / its diameter, global maximum), 10 work done by
+           growth so far [J] (elastic energy its radius increments put into contacts)
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -622,12 +539,13 @@ void FixMcgFactor::tally()
   }
   if (nlev) MPI_Allreduce(local.data(), global.data(), nlev, MPI_DOUBLE, MPI_SUM, world);
   // shrunk entities and the largest overlap ratio of growers
-  double sl[2] = {0.0, max_overlap_ratio_}, sg[2];
+  double sl[2] = {0.0, growth_unit_ ? growth_unit_->max_overlap_ratio() : 0.0}, sg[2];
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->radius[i] < regular_radius(i) * (1.0 - 1e-12)) sl[0] += 1.0;
   MPI_Allreduce(&sl[0], &sg[0], 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&sl[1], &sg[1], 1, MPI_DOUBLE, MPI_MAX, world);
   n_shrunk_ = sg[0];
+  growth_work_all_ = growth_unit_ ? growth_unit_->work() : 0.0;
   overlap_ratio_all_ = sg[1];
   n_entities_ = n_represented_ = 0.0;
   std::fill(count_.begin(), count_.end(), 0.0);
@@ -664,6 +582,7 @@ double FixMcgFactor::compute_vector(int n)
     case 6: return (double)nrefine_;
     case 7: return (double)ncoarsen_;
     case 8: return overlap_ratio_all_;
+    case 9: return growth_work_all_;
   }
   return 0.0;
 }

@@ -1,6 +1,8 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_steps N] [growth_reneighbor N] [lost warn|error] [max_levels M]
+   fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_rule relax|threshold]
+                         [growth_rate f] [growth_steps N] [growth_reneighbor N] [lost warn|error]
+                         [max_levels M]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
    fix property/atom: ghosts, exchange, restart and dumps come with it). An entity that has
@@ -8,7 +10,7 @@
    re-neighbouring after its birth. Keeps the set of factor levels present, numbered the
    same on every rank, and a per-atom level index (local + ghost) for the contact models.
    With 'growth', entities created shrunk by the MCG zones grow back to their regular
-   diameter (l dp) each step, limited by the overlap threshold (physics/growth.h).
+   diameter (l dp), by the chosen growth rule (mcg_growth.h, physics/growth.h).
 */
 #ifdef FIX_CLASS
 
@@ -22,6 +24,11 @@ FixStyle(mcg/factor,FixMcgFactor)
 #include "fix.h"
 #include "cg_levels.h"
 #include <vector>
+
+namespace LIGGGHTS_MCG {
+class ContactTable;
+class Growth;
+}
 
 namespace LAMMPS_NS {
 
@@ -64,9 +71,14 @@ class FixMcgFactor : public Fix {
   double snap(double l) const;
 
   bool growth_enabled() const { return growth_ > 0.0; }
-  // CG-aware pair contact models register at their init (walls do not count)
-  void register_cg_model(bool is_wall) { if (!is_wall) ++n_cg_models_; }
+  // CG-aware pair contact models register at their init (walls do not count); the pair
+  // model's coefficient table serves the growth unit (stiffness of a contact)
+  void register_cg_model(bool is_wall, LIGGGHTS_MCG::ContactTable *table)
+  {
+    if (!is_wall) { ++n_cg_models_; pair_table_ = table; }
+  }
   int cg_models() const { return n_cg_models_; }
+  LIGGGHTS_MCG::ContactTable *pair_table() const { return pair_table_; }
   // the highest tag given to an entity this run (tags of removed entities are not reused
   // within a step, see mcg_entities.cpp)
   int tag_floor() const { return tag_floor_; }
@@ -87,28 +99,17 @@ class FixMcgFactor : public Fix {
   void refresh_min_mass();
   void tally();
   void error_all_from_any(bool mine, const char *msg);
-  void collect_growers();
-  void collect_wall_neighbours();
 
   // growth (only with the 'growth' keyword)
-  double growth_;                          // overlap threshold, fraction of the current diameter
-  int growth_steps_;
-  int reneigh_gap_;  // fewest steps between neighbour builds forced by growth
-  bool lost_error_;                        // entities lost: error (else warning)                       // at most r_reg / growth_steps of growth per step
-  bigint ngrow_global_;                    // shrunk entities at the last re-neighbouring
-  std::vector<int> grow_;                  // local shrunk atoms
-  std::vector<std::vector<int> > grow_nb_;  // their neighbours (local + ghost) from the pair list
-  std::vector<double> grow_hold_;          // x, y, z, r at the last neighbour build
-  struct TriRef { class FixMeshSurface *mesh; int tri; };
-  std::vector<std::vector<TriRef> > grow_tri_;
-  std::vector<class PrimitiveWall *> primitive_walls_;
-  bool walls_dirty_;
-  double max_overlap_ratio_;
+  double growth_;                   // overlap threshold, fraction of the current diameter
+  LIGGGHTS_MCG::Growth *growth_unit_;
+  bool lost_error_;                 // entities lost: error (else warning)
   int n_cg_models_;
+  LIGGGHTS_MCG::ContactTable *pair_table_;
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
   double deleted_by_outlets_;  // atoms deleted by fix massflow/mesh so far
-  double t_growth_, t_run_start_;  // wall time in growth; at the run's start
+  double t_run_start_;  // wall time at the run's start
 
   class FixPropertyAtom *fix_factor_;
   std::vector<double> dp_;  // per type, index 1..ntypes
@@ -123,7 +124,7 @@ class FixMcgFactor : public Fix {
   // thermo output, computed at most once per step
   bigint tally_step_;
   std::vector<double> count_, represented_;
-  double n_entities_, n_represented_, n_shrunk_, overlap_ratio_all_;
+  double n_entities_, n_represented_, n_shrunk_, overlap_ratio_all_, growth_work_all_;
 };
 
 }  // namespace LAMMPS_NS

@@ -24,9 +24,11 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
   }
 }
 
+/* a grain that is still growing waits until it has its regular size: the sibling-free
+   pattern is laid out on the regular radius */
 bool FixMcgRefine::wants(int i) const
 {
-  return factor_->factor()[i] > target_ * (1.0 + 1e-9);
+  return factor_->factor()[i] > target_ * (1.0 + 1e-9) && atom->radius[i] >= factor_->regular_radius(i) * (1.0 - 1e-12);
 }
 
 int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
@@ -45,10 +47,12 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
     const double R = atom->radius[p], m = atom->rmass[p];
     const double xp[3] = {atom->x[p][0], atom->x[p][1], atom->x[p][2]};
     const double v[3] = {atom->v[p][0], atom->v[p][1], atom->v[p][2]};
-    const double s = l / pat.child_factor;
-    const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
     const double r_reg = 0.5 * pat.child_factor * factor_->primary_diameter(atom->type[p]);
     const double rs = std::min(pat.start_radius * R, r_reg);
+    // the paper's spin rule (omega l_parent / l_child) holds at the child's regular size;
+    // growth keeps I omega, so a child is born spinning (r_reg / rs)^2 faster
+    const double s = l / pat.child_factor * (r_reg / rs) * (r_reg / rs);
+    const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
     double m_left = m;
     for (int c = 0; c < pat.k; ++c) {
       const double xc[3] = {xp[0] + R * pat.pos[c][0], xp[1] + R * pat.pos[c][1], xp[2] + R * pat.pos[c][2]};

@@ -5,7 +5,8 @@
    property/global, peratomtypepair), and builds the table of scaled coefficients for every
    factor level known to fix mcg/factor, through physics/cg_scaling.h. The table is rebuilt
    only when a level appears (levels_version), never per contact; then the shortest
-   collision time over the levels present is reported and the time step checked. */
+   collision time over every pair of levels present (mixed pairs and walls included) is
+   reported and the time step checked. */
 #ifndef MCG_CONTACT_TABLE_H
 #define MCG_CONTACT_TABLE_H
 
@@ -74,7 +75,7 @@ class ContactTable : protected Pointers {
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
     }
-    if (fix_) fix_->register_cg_model(is_wall_);
+    if (fix_) fix_->register_cg_model(is_wall_, this);
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)
@@ -115,6 +116,15 @@ class ContactTable : protected Pointers {
 
   mcg::Scaling scaling() const { return scaling_; }
 
+  /* normal stiffness of a contact of types (itype, jtype) between factor levels a and b */
+  double kn_levels(int itype, int jtype, int a, int b)
+  {
+    if (fix_ && version_ != fix_->levels_version()) build();
+    if (!fix_) a = b = 0;
+    if (a >= nlev_ || b >= nlev_) return 0.0;
+    return tab_[((a * nlev_ + b) * nt1_ + itype) * nt1_ + jtype].kn;
+  }
+
  private:
   FixPropertyGlobal *property(PropertyRegistry &registry, const char *name, int nt)
   {
@@ -148,38 +158,43 @@ class ContactTable : protected Pointers {
     if (fix_ && report_) check_timestep(f);
   }
 
-  /* shortest same-factor collision time over the levels and type pairs present */
+  /* shortest undamped collision time pi sqrt(m_eff / kn) over every pair of levels and
+     types present, of the lightest entities of each (a wall: the entity's own set, m_eff = m).
+     Mixed pairs count: under l3 and SDS a 1 / 4 contact is 4 x shorter than a 1 / 1 one. */
   void check_timestep(const std::vector<double> &f)
   {
     double tmin = 0.0;
-    int amin = -1, imin = 0, jmin = 0;
+    int amin = -1, bmin = -1, imin = 0, jmin = 0;
     for (int a = 0; a < nlev_; ++a)
-      for (int i = 1; i < nt1_; ++i)
-        for (int j = i; j < nt1_; ++j) {
-          const double mi = fix_->min_mass(i, a);
-          const double mj = is_wall_ ? mi : fix_->min_mass(j, a);
-          if (mi <= 0.0 || mj <= 0.0) continue;
-          const double meff = is_wall_ ? mi : mi * mj / (mi + mj);
-          const mcg::ContactParams p = mcg::same_factor(primary_[i * nt1_ + j], f[a], scaling_);
-          if (p.kn <= 0.0) continue;
-          const double tc = mcg::collision_time(p.kn, meff, p.e);
-          if (amin < 0 || tc < tmin) { tmin = tc; amin = a; imin = i; jmin = j; }
-        }
+      for (int b = is_wall_ ? a : 0; b < (is_wall_ ? a + 1 : nlev_); ++b)
+        for (int i = 1; i < nt1_; ++i)
+          for (int j = 1; j < nt1_; ++j) {
+            if (!is_wall_ && (b < a || (a == b && j < i))) continue;  // each unordered pair once
+            const double mi = fix_->min_mass(i, a);
+            const double mj = is_wall_ ? mi : fix_->min_mass(j, b);
+            if (mi <= 0.0 || mj <= 0.0) continue;
+            const double meff = is_wall_ ? mi : mi * mj / (mi + mj);
+            const mcg::ContactParams p = mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_);
+            if (p.kn <= 0.0) continue;
+            const double tc = mcg::undamped_collision_time(p.kn, meff);
+            if (amin < 0 || tc < tmin) { tmin = tc; amin = a; bmin = b; imin = i; jmin = j; }
+          }
     if (amin < 0 || comm->me != 0) return;
     const double dt = update->dt;
+    char pairname[160];
+    if (is_wall_)
+      snprintf(pairname, sizeof pairname, "factor %.4g with a wall of type %d, type %d", f[amin], jmin, imin);
+    else
+      snprintf(pairname, sizeof pairname, "factors %.4g / %.4g, types %d-%d", f[amin], f[bmin], imin, jmin);
     char msg[400];
-    snprintf(msg, sizeof msg,
-             "%s: scaling %s, shortest collision time %.4g s (factor %.4g, types %d-%d%s), dt/t_c = %.3g",
-             caller_, mcg::scaling_name(scaling_), tmin, f[amin], imin, jmin, is_wall_ ? ", wall" : "",
-             dt / tmin);
-    if (!is_wall_) {
-      mcg_log_line(screen, logfile, msg);
-    }
+    snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s (%s), dt/t_c = %.3g", caller_,
+             mcg::scaling_name(scaling_), tmin, pairname, dt / tmin);
+    mcg_log_line(screen, logfile, msg);
     if (dt > dt_fraction_ * tmin) {
       char w[500];
-      snprintf(w, sizeof w, "%s: time step %g exceeds %g of the shortest collision time %g (factor %g): "
-               "the collision is resolved by fewer than %.0f steps", caller_, dt, dt_fraction_, tmin,
-               f[amin], 1.0 / dt_fraction_);
+      snprintf(w, sizeof w, "%s: time step %g exceeds %g of the shortest collision time %g (%s): "
+               "the collision is resolved by fewer than %.0f steps", caller_, dt, dt_fraction_, tmin, pairname,
+               1.0 / dt_fraction_);
       error->warning(FLERR, w);
     }
   }

@@ -87,6 +87,10 @@ inline double collision_time(double kn, double meff, double e)
   return M_PI / (std::sqrt(kn / meff) * std::sqrt(1.0 - z * z));
 }
 
+/* pi sqrt(m_eff / kn): the contact duration without damping, an upper bound of the step's
+   resolution need (damping lengthens the contact) */
+inline double undamped_collision_time(double kn, double meff) { return M_PI * std::sqrt(meff / kn); }
+
 /* peak overlap of a head-on linear spring-dashpot impact at approach speed v */
 inline double max_overlap(double kn, double meff, double e, double v)
 {

@@ -1,22 +1,61 @@
-/* liggghts-mcg: how far a shrunk entity may grow in one step (Brandt et al. 3.3.1).
+/* liggghts-mcg: how far a shrunk entity may grow in one step (Brandt et al. 3.3.1), and
+ * what its growth does to its neighbours and its spin.
  *
- * Pure C++. An entity of current radius r grows toward its regular radius r_reg in one jump,
- * limited so that its largest overlap with any neighbour or wall stays below
- * threshold * (its current diameter 2r). A neighbour that grows in the same step gets half
- * of the remaining allowance of the pair, so the two jumps together respect the bound.
- * The jump is also capped by a budget (the neighbour-list skin left), and it never shrinks.
+ * Pure C++. An entity of current radius r grows toward its regular radius r_reg. Two rules:
+ *
+ *  threshold (the paper's): in one jump, as far as keeps its largest overlap with any
+ *    neighbour or wall below  allow = threshold * (its current diameter 2r).  Re-inflated to
+ *    the threshold every step, a grower pushes its neighbours with kn * allow over the whole
+ *    growth distance: the work done on them is ~ kn allow dr per contact.
+ *
+ *  relax (bounded work): a grower that overlaps nothing at full size jumps to it (as the
+ *    paper); otherwise it grows freely until it first touches something (no work) and beyond
+ *    that by at most  rate_step  per step, a rate tied to the contact's relaxation
+ *    (rate_step = allow_reg * dt / t_c, see relax_rate()); the threshold stays as a cap on the
+ *    overlap. A neighbour that has to make room is then pushed at most at the speed
+ *    allow_reg / t_c, slowly enough for the bed to relax, instead of with the full threshold
+ *    force.
+ *
+ * A neighbour that grows in the same step gets half of the remaining allowance of the pair,
+ * so the two jumps together respect the cap. The jump is also capped by a budget (the
+ * neighbour-list skin left), and it never shrinks.
  */
 #ifndef MCG_GROWTH_H
 #define MCG_GROWTH_H
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace mcg {
 
+enum class GrowthRule { Threshold = 0, Relax };
+
+inline bool parse_growth_rule(const char *name, GrowthRule &r)
+{
+  if (!name) return false;
+  if (!std::strcmp(name, "threshold")) { r = GrowthRule::Threshold; return true; }
+  if (!std::strcmp(name, "relax")) { r = GrowthRule::Relax; return true; }
+  return false;
+}
+
+inline const char *growth_rule_name(GrowthRule r) { return r == GrowthRule::Relax ? "relax" : "threshold"; }
+
+/* radius growth per step of the relax rule for an entity in contact: fraction `rate` of its
+   regular diameter per collision time t_c (of a same-level contact of regular mass) */
+inline double relax_rate(double rate, double r_reg, double dt, double tc)
+{
+  return tc > 0.0 ? rate * 2.0 * r_reg * dt / tc : 0.0;
+}
+
 class GrowthLimit {
  public:
-  GrowthLimit(double r, double r_reg, double threshold) :
-    r_(r), bound_(r_reg), allow_(threshold * 2.0 * r), max_overlap_(0.0)
+  /* r: current radius, r_reg: regular radius, threshold: overlap cap as a fraction of the
+     current diameter; rate_step: (relax) the growth per step allowed once in contact
+     (< 0: the threshold rule) */
+  GrowthLimit(double r, double r_reg, double threshold, double rate_step = -1.0) :
+    r_(r), r_reg_(r_reg), bound_(r_reg), touch_(r_reg), allow_(threshold * 2.0 * r), rate_step_(rate_step),
+    max_overlap_(0.0), cap_(r_reg)
   {}
 
   /* a sphere of radius rj at centre distance dist; growing: it may grow this step too */
@@ -27,8 +66,10 @@ class GrowthLimit {
     if (growing) {
       const double a = dist - r_ - rj + allow_;  // allowance left to the pair
       bound_ = std::min(bound_, r_ + 0.5 * a);
+      touch_ = std::min(touch_, r_ + 0.5 * (dist - r_ - rj));
     } else {
       bound_ = std::min(bound_, dist - rj + allow_);
+      touch_ = std::min(touch_, dist - rj);
     }
   }
 
@@ -37,20 +78,42 @@ class GrowthLimit {
   {
     max_overlap_ = std::max(max_overlap_, r_ - h);
     bound_ = std::min(bound_, h + allow_);
+    touch_ = std::min(touch_, h);
   }
 
   /* at most `budget` more than the current radius (e.g. the neighbour-list skin left) */
-  void cap(double budget) { bound_ = std::min(bound_, r_ + std::max(0.0, budget)); }
+  void cap(double budget) { cap_ = std::min(cap_, r_ + std::max(0.0, budget)); }
 
   /* the new radius: in [r, r_reg] */
-  double radius() const { return std::max(r_, bound_); }
+  double radius() const
+  {
+    double b = bound_;
+    if (rate_step_ >= 0.0 && touch_ < r_reg_) {
+      // relax: free up to the first contact, then at most rate_step beyond the larger of
+      // that contact radius and the current radius
+      b = std::min(b, std::max(touch_, r_) + rate_step_);
+    }
+    return std::max(r_, std::min(b, cap_));
+  }
 
   /* largest overlap seen before growing */
   double max_overlap() const { return max_overlap_; }
 
  private:
-  double r_, bound_, allow_, max_overlap_;
+  double r_, r_reg_, bound_, touch_, allow_, rate_step_, max_overlap_, cap_;
 };
+
+/* elastic energy a radius change r -> r_new stores in one linear contact of stiffness k with
+   a sphere of radius rj at centre distance dist (a wall: rj = 0, dist = the wall distance) */
+inline double growth_work(double k, double r, double r_new, double rj, double dist)
+{
+  const double d0 = std::max(0.0, r + rj - dist), d1 = std::max(0.0, r_new + rj - dist);
+  return 0.5 * k * (d1 * d1 - d0 * d0);
+}
+
+/* spin of an entity whose radius changes r -> r_new at constant mass: I omega is kept
+   (I = 0.4 m r^2), so omega scales with (r / r_new)^2 */
+inline double spin_scale(double r, double r_new) { return (r * r) / (r_new * r_new); }
 
 }  // namespace mcg
 

@@ -1,14 +1,19 @@
 /* liggghts-mcg: where the children of a refined grain go (Brandt et al. 2024, 3.3.2).
  *
- * Pure C++. A grain of n = l^3 primary particles is split into k children:
- *  - k = 8 of half its factor (n/8 each) while that is not finer than the target,
- *    in the cubic pattern: centres at (+-a, +-a, +-a), start radius a, a = R / (1 + sqrt 3)
- *    (NOTES.md: the 3-D reading of the paper's 2-D pattern);
+ * Pure C++. A grain of n = l^3 primary particles and regular radius R is split into k
+ * children of regular radius r (all lengths below in units of R):
+ *  - k = 8 of half its factor (r = 1/2) while that is not finer than the target: the cubic
+ *    pattern of the paper's Fig. 2, centres at (+-r, +-r, +-r), i.e. +-d/2 with d = 2r the
+ *    child's regular diameter; start radius 1 - sqrt(3) r = (2 - sqrt 3) r (start diameter
+ *    (2 - sqrt 3) d, the 3-D form of the paper's 2-D (2 - sqrt 2) d);
  *  - otherwise (n/target = 2 or 4, the cbrt(2) intermediates) k = n/n_target children of the
- *    target factor: 2 on an axis (start radius R/2) or 4 on a tetrahedron (R/(1+sqrt(3/2))).
- * Children touch each other and lie inside the parent's current sphere (radius R), so the
- * refinement creates no overlap that the parent did not already have. The centre of mass is
- * the parent's centre.
+ *    target factor: 2 on the x axis at +-r (r = 2^(-1/3)), or 4 on a regular tetrahedron at
+ *    sqrt(3/2) r from the centre (r = 2^(-2/3)); start radius 1 - (centre distance).
+ * Siblings are sibling-free: every pair of children is at least 2r apart (neighbours exactly
+ * 2r (1 + SIBLING_CLEARANCE)), so they never overlap, not even at full size, and nothing
+ * pushes them apart while they grow. At the start every child lies inside the parent's sphere,
+ * so the refinement creates no overlap with third bodies that the parent did not already
+ * have. The centre of mass is the parent's centre.
  */
 #ifndef MCG_REFINE_PATTERN_H
 #define MCG_REFINE_PATTERN_H
@@ -44,8 +49,13 @@ inline bool reachable(double l, double target)
   return n >= nt ? power_of_two_ratio(n, nt) >= 0 : power_of_two_ratio(nt, n) >= 0;
 }
 
-/* the pattern for a grain of factor l refined toward target (l > target). Returns k = 0 if
-   there is nothing to do, k = -1 if the target cannot be reached by halving steps */
+/* relative gap left between neighbouring siblings at full size: exactly touching spheres
+   would overlap by a round-off of either sign */
+constexpr double SIBLING_CLEARANCE = 1e-9;
+
+/* the pattern for a grain of factor l refined toward target (l > target), in units of the
+   parent's regular radius. Returns k = 0 if there is nothing to do, k = -1 if the target
+   cannot be reached by halving steps */
 inline RefinePattern refine_pattern(double l, double target)
 {
   RefinePattern p;
@@ -53,26 +63,29 @@ inline RefinePattern refine_pattern(double l, double target)
   if (n <= nt * (1.0 + 1e-9)) return p;
   const int e = power_of_two_ratio(n, nt);
   if (e < 0) { p.k = -1; return p; }
+  const double g = 1.0 + SIBLING_CLEARANCE;
   if (e >= 3) {
     p.k = 8;
     p.child_factor = l / 2.0;
-    const double a = 1.0 / (1.0 + std::sqrt(3.0));
-    p.start_radius = a;
+    const double a = 0.5 * g;  // +-d/2 along each axis
+    p.start_radius = 1.0 - std::sqrt(3.0) * a;
     for (int sx = -1; sx <= 1; sx += 2)
       for (int sy = -1; sy <= 1; sy += 2)
         for (int sz = -1; sz <= 1; sz += 2) p.pos.push_back({sx * a, sy * a, sz * a});
   } else if (e == 2) {
     p.k = 4;
     p.child_factor = target;
-    const double rs = 1.0 / (1.0 + std::sqrt(1.5));
-    const double c = (1.0 - rs) / std::sqrt(3.0);  // centre distance (1 - rs), along (+-1,+-1,+-1)/sqrt 3
-    p.start_radius = rs;
+    const double r = std::cbrt(0.25);
+    // tetrahedron vertices (+-c)(1,1,1)-type: edge 2 sqrt(2) c = 2 r g
+    const double c = r * g / std::sqrt(2.0);
+    p.start_radius = 1.0 - std::sqrt(3.0) * c;
     p.pos = {{{c, c, c}}, {{c, -c, -c}}, {{-c, c, -c}}, {{-c, -c, c}}};
   } else {  // e == 1
     p.k = 2;
     p.child_factor = target;
-    p.start_radius = 0.5;
-    p.pos = {{{0.5, 0.0, 0.0}}, {{-0.5, 0.0, 0.0}}};
+    const double c = std::cbrt(0.5) * g;
+    p.start_radius = 1.0 - c;
+    p.pos = {{{c, 0.0, 0.0}}, {{-c, 0.0, 0.0}}};
   }
   return p;
 }

@@ -13,7 +13,7 @@ MP = RHO * math.pi / 6 * DP ** 3  # primary particle mass
 
 
 def base(lx=0.012, ly=0.012, lz=0.03, boundary="p p f", law="l2", growth=0.015, mu=0.5, gravity=True,
-         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1):
+         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1, rule=None):
     s = """atom_style    granular
 atom_modify   map array
 boundary      {boundary}
@@ -28,7 +28,7 @@ fix  m1 all property/global kn peratomtypepair 2 {kn} {kn} {kn} {kn}
 fix  m2 all property/global kt peratomtypepair 2 {kn} {kn} {kn} {kn}
 fix  m3 all property/global coefficientRestitution peratomtypepair 2 0.9 0.9 0.9 0.9
 fix  m4 all property/global coefficientFriction peratomtypepair 2 {mu} {mu} {mu} {mu}
-fix  cg all mcg/factor dp {dp} growth {growth} growth_steps {gs} lost error
+fix  cg all mcg/factor dp {dp} growth {growth} growth_steps {gs}{rule} lost error
 pair_style  gran model hooke/cg tangential history/cg scaling {law}
 pair_coeff  * *
 timestep    {dt}
@@ -42,7 +42,8 @@ variable py equal mass(all)*vcm(all,y)
 variable pz equal mass(all)*vcm(all,z)
 thermo_style custom step atoms ke c_rke v_etot
 thermo 10000
-""".format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps)
+""".format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps,
+           rule=" growth_rule %s" % rule if rule else "")
     wall = "model hooke/cg tangential history/cg"
     if floor and not mesh_floor:
         s += "fix floor all wall/gran %s primitive type 2 zplane 0.0 scaling %s\n" % (wall, law)
@@ -87,7 +88,7 @@ def series(path):
     return H.read_table(path)
 
 
-def work_bound(n_children, d_child, threshold, z=12, start=math.sqrt(3) - 1):
+def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
     """the most work the growth rule can do: every child pushes each of z neighbours with at
     most kn * threshold * d over its radial growth (1 - start) d / 2"""
     return n_children * z * KN * threshold * d_child * 0.5 * (1 - start) * d_child
@@ -335,7 +336,7 @@ class FastAndTimestep(unittest.TestCase):
     def test_fast_grains_enter_refinement_zone(self):
         # hard case 10: grains of factor 2 at 5 m/s fly into a refinement zone and hit a wall;
         # the kinetic energy never exceeds its initial value, overlaps stay bounded
-        s = base(lx=0.02, ly=0.02, lz=0.06, boundary="p p f", gravity=False, lid=False, dt=2e-6)
+        s = base(lx=0.02, ly=0.02, lz=0.06, boundary="p p f", gravity=False, lid=True, dt=2e-6)
         for k in range(12):
             s += single(k + 1, 0.003 + 0.004 * (k % 4), 0.004 + 0.006 * (k // 4), 0.05, 0.002, vz=-5.0)
         s += """
@@ -355,19 +356,29 @@ run 15000
         self.assertLess(max(r[2] for r in tr) / DP, 0.25)
 
     def test_l2_mixed_factors_timestep_check(self):
-        # hard case 8: l2 with factors 1, 2, 4 together; the shortest collision time is the
-        # finest level's; a time step above the fraction is warned about
+        # hard case 8: l2 with factors 1, 2, 4 together; every pair of levels counts: under l2
+        # a 1 / 4 contact (kn = 2.5 kn_p, m_eff = 64/65 m_p) is shorter than a 1 / 1 one; a
+        # time step above the fraction is warned about, naming the pair
         s = base(lz=0.03, law="l2", dt=3e-6)
         s += single(1, 0.003, 0.003, 0.01, 0.001) + single(2, 0.008, 0.008, 0.01, 0.002) + \
             single(3, 0.006, 0.006, 0.02, 0.004)
         s += "run 2000\ntimestep 2e-5\nrun 100\n"
         wd, out = H.run(s)
-        tc1 = H.t_collision(KN, MP / 2, 0.9)
-        lines = [l for l in out.splitlines() if "shortest collision time" in l]
+        pairs = {}
+        for la in (1, 2, 4):
+            for lb in (1, 2, 4):
+                ma, mb = MP * la ** 3, MP * lb ** 3
+                pairs[(min(la, lb), max(la, lb))] = math.pi * math.sqrt(ma * mb / (ma + mb) / (0.5 * (la + lb) * KN))
+        (la, lb), tmin = min(pairs.items(), key=lambda kv: kv[1])
+        self.assertEqual((la, lb), (1, 4))
+        self.assertLess(tmin, 0.9 * pairs[(1, 1)])
+        lines = [l for l in out.splitlines() if "model hooke/cg: scaling" in l and "shortest collision time" in l]
         self.assertTrue(lines)
-        self.assertIn("factor 1,", lines[0])
-        self.assertAlmostEqual(float(lines[0].split("collision time")[1].split()[0]), tc1, delta=1e-3 * tc1)
-        self.assertIn("exceeds", out.split("timestep 2e-5")[-1] if "timestep 2e-5" in out else out)
+        self.assertIn("factors 1 / 4,", lines[-1])
+        self.assertAlmostEqual(float(lines[-1].split("collision time")[1].split()[0]), tmin, delta=1e-3 * tmin)
+        tail = out.split("timestep 2e-5")[-1] if "timestep 2e-5" in out else out
+        self.assertIn("exceeds", tail)
+        self.assertIn("factors 1 / 4", [l for l in out.splitlines() if "exceeds" in l][0])
 
 
 class Restart(unittest.TestCase):

@@ -18,21 +18,36 @@ double dist(const std::array<double, 3> &a, const std::array<double, 3> &b)
 }
 }  // namespace
 
-TEST(Refine, CubicPatternInsideParentWithoutOverlap)
+namespace {
+/* children of a pattern: inside the parent's sphere at birth, never overlapping each other at
+   their regular size (neighbours exactly touching, up to the clearance), centre of mass kept */
+void check_sibling_free(const RefinePattern &p, double child_radius)
+{
+  std::array<double, 3> com{0, 0, 0};
+  double nearest = 1e300;
+  for (int c = 0; c < p.k; ++c) {
+    EXPECT_LE(norm(p.pos[c]) + p.start_radius, 1.0 + 1e-12);  // inside the parent's sphere
+    for (int d = 0; d < 3; ++d) com[d] += p.pos[c][d] / p.k;
+    for (int e = c + 1; e < p.k; ++e) nearest = std::min(nearest, dist(p.pos[c], p.pos[e]));
+  }
+  EXPECT_GE(nearest, 2.0 * child_radius);                                    // no overlap at full size
+  EXPECT_LE(nearest, 2.0 * child_radius * (1.0 + 2.0 * SIBLING_CLEARANCE));  // touching neighbours
+  EXPECT_NEAR(norm(com), 0.0, 1e-15);                                        // centre of mass unchanged
+  EXPECT_GT(p.start_radius, 0.0);
+  EXPECT_LT(p.start_radius, child_radius);
+}
+}  // namespace
+
+TEST(Refine, CubicPatternIsThePapersSiblingFree)
 {
   const RefinePattern p = refine_pattern(2.0, 1.0);
   ASSERT_EQ(p.k, 8);
   EXPECT_DOUBLE_EQ(p.child_factor, 1.0);
-  EXPECT_NEAR(p.start_radius, 1.0 / (1.0 + std::sqrt(3.0)), 1e-15);        // a = d/(1+sqrt 3), d = R
-  EXPECT_NEAR(2.0 * p.start_radius / 1.0, std::sqrt(3.0) - 1.0, 1e-15);   // d_s = (sqrt3 - 1) d
-  std::array<double, 3> com{0, 0, 0};
-  for (int c = 0; c < 8; ++c) {
-    EXPECT_LE(norm(p.pos[c]) + p.start_radius, 1.0 + 1e-12);  // inside the parent's sphere
-    for (int d = 0; d < 3; ++d) com[d] += p.pos[c][d] / 8;
-    for (int e = c + 1; e < 8; ++e) EXPECT_GE(dist(p.pos[c], p.pos[e]), 2 * p.start_radius - 1e-12);
-  }
-  EXPECT_NEAR(norm(com), 0.0, 1e-15);  // centre of mass unchanged
-  EXPECT_LE(p.start_radius, 0.5);      // not above the child's regular radius R/2
+  // centres at +-d/2 (d = R the child's regular diameter), start diameter (2 - sqrt 3) d
+  for (int c = 0; c < 8; ++c)
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(std::fabs(p.pos[c][d]), 0.5, 1e-8);
+  EXPECT_NEAR(2.0 * p.start_radius, 2.0 - std::sqrt(3.0), 1e-8);
+  check_sibling_free(p, 0.5);
 }
 
 TEST(Refine, HalvingLadderAndIntermediates)
@@ -42,20 +57,13 @@ TEST(Refine, HalvingLadderAndIntermediates)
   EXPECT_DOUBLE_EQ(refine_pattern(4.0, 1.0).child_factor, 2.0);
   EXPECT_EQ(refine_pattern(4.0, 4.0).k, 0);
   EXPECT_EQ(refine_pattern(1.0, 2.0).k, 0);
-  // n = 2 and n = 4 intermediates split into target-factor children
+  // n = 2 and n = 4 intermediates split into target-factor children, sibling-free
   const double l1 = std::cbrt(2.0), l2 = std::cbrt(4.0);
   for (double l : {l1, l2}) {
     const RefinePattern p = refine_pattern(l, 1.0);
     EXPECT_EQ(p.k, (int)std::round(l * l * l));
     EXPECT_DOUBLE_EQ(p.child_factor, 1.0);
-    std::array<double, 3> com{0, 0, 0};
-    for (int c = 0; c < p.k; ++c) {
-      EXPECT_LE(norm(p.pos[c]) + p.start_radius, 1.0 + 1e-12);
-      for (int d = 0; d < 3; ++d) com[d] += p.pos[c][d];
-      for (int e = c + 1; e < p.k; ++e) EXPECT_GE(dist(p.pos[c], p.pos[e]), 2 * p.start_radius - 1e-12);
-    }
-    EXPECT_NEAR(norm(com), 0.0, 1e-15);
-    EXPECT_LE(p.start_radius, std::cbrt(1.0 / p.k) + 1e-12);  // below the regular child radius
+    check_sibling_free(p, 1.0 / l);  // the child's regular radius in units of the parent's
   }
   // 2^(5/3) (n = 32) toward 1: first 8 children of n = 4
   const RefinePattern p = refine_pattern(std::cbrt(32.0), 1.0);
@@ -149,3 +157,53 @@ TEST(Growth, ThresholdBoundsOverlapAndNeverShrinks)
   c.cap(0.05);
   EXPECT_DOUBLE_EQ(c.radius(), 0.75);
 }
+
+TEST(Growth, RelaxJumpsInFreeSpaceThenGrowsAtItsRate)
+{
+  const double thr = 0.015, rate_step = 0.001;
+  // nothing in reach at full size: the jump, as the paper
+  GrowthLimit free(0.3, 1.0, thr, rate_step);
+  free.neighbour(2.5, 1.0, false);
+  free.wall(1.2);
+  EXPECT_DOUBLE_EQ(free.radius(), 1.0);
+  // a fixed neighbour 0.5 away from contact: free up to contact, then one rate step
+  GrowthLimit g(0.3, 1.0, thr, rate_step);
+  g.neighbour(1.8, 1.0, false);
+  EXPECT_NEAR(g.radius(), 0.8 + rate_step, 1e-15);
+  // already overlapping: one rate step at most, whatever the allowance left
+  GrowthLimit o(0.8, 1.0, thr, rate_step);
+  o.neighbour(1.79, 1.0, false);
+  EXPECT_NEAR(o.radius(), 0.8 + rate_step, 1e-15);
+  // the threshold stays a cap
+  GrowthLimit c(0.8, 1.0, thr, 1.0);
+  c.neighbour(1.8, 1.0, false);
+  EXPECT_NEAR(c.radius() + 1.0 - 1.8, thr * 1.6, 1e-12);
+  // two growing neighbours: half the gap each before the rate applies
+  GrowthLimit a(0.5, 1.0, thr, rate_step);
+  a.neighbour(1.4, 0.5, true);
+  EXPECT_NEAR(a.radius(), 0.7 + rate_step, 1e-15);
+  // the threshold rule (rate < 0) re-inflates to the cap
+  GrowthLimit t(0.8, 1.0, thr);
+  t.neighbour(1.8, 1.0, false);
+  EXPECT_NEAR(t.radius() + 1.0 - 1.8, thr * 1.6, 1e-12);
+}
+
+TEST(Growth, RelaxRateIsAFractionOfTheDiameterPerCollisionTime)
+{
+  EXPECT_DOUBLE_EQ(relax_rate(0.01, 0.5e-3, 1e-6, 1e-4), 0.01 * 1e-3 * 1e-2);
+  EXPECT_DOUBLE_EQ(relax_rate(0.01, 0.5e-3, 1e-6, 0.0), 0.0);
+}
+
+TEST(Growth, WorkIsTheElasticEnergyAddedAndSpinKeepsAngularMomentum)
+{
+  // contact from 0 to 1e-6 overlap with k = 1000: 0.5 k d^2
+  EXPECT_NEAR(growth_work(1000.0, 0.5e-3, 0.5e-3 + 1e-6, 0.5e-3, 1e-3), 0.5 * 1000.0 * 1e-12, 1e-9 * 5e-10);
+  // from 1e-6 to 2e-6: 0.5 k (4 - 1) 1e-12
+  EXPECT_NEAR(growth_work(1000.0, 0.5e-3 + 1e-6, 0.5e-3 + 2e-6, 0.5e-3, 1e-3), 1.5e-9, 1e-9 * 1.5e-9);
+  // no contact before or after: nothing
+  EXPECT_DOUBLE_EQ(growth_work(1000.0, 0.3e-3, 0.4e-3, 0.5e-3, 1e-3), 0.0);
+  // I omega = 0.4 m r^2 omega kept when r doubles
+  const double r = 0.2, r2 = 0.4, w = 100.0;
+  EXPECT_NEAR(0.4 * r2 * r2 * (w * spin_scale(r, r2)), 0.4 * r * r * w, 1e-14);
+}
+

@@ -1,0 +1,202 @@
+/* liggghts-mcg: growth of shrunk entities back to their regular size.  GPL-2.0-or-later. */
+
+#include "mcg_growth.h"
+
+#include <cmath>
+#include <cstring>
+#include <algorithm>
+
+#include "atom.h"
+#include "comm.h"
+#include "fix_mcg_factor.h"
+#include "fix_mesh_surface.h"
+#include "fix_neighlist_mesh.h"
+#include "fix_wall_gran.h"
+#include "force.h"
+#include "mcg_contact_table.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "primitive_wall.h"
+#include "tri_mesh.h"
+#include "update.h"
+
+using namespace LIGGGHTS_MCG;
+
+static const double SHRUNK = 1.0 - 1e-12;  // radius below this fraction of the regular one: growing
+
+Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
+  Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), walls_dirty_(true), max_overlap_ratio_(0.0), work_(0.0),
+  t_(0.0)
+{}
+
+void Growth::init()
+{
+  primitive_walls_.clear();
+  for (int k = 0; k < modify->nfix; ++k)
+    if (strncmp(modify->fix[k]->style, "wall/gran", 9) == 0) {
+      FixWallGran *w = static_cast<FixWallGran *>(modify->fix[k]);
+      if (!w->is_mesh_wall() && w->primitiveWall()) primitive_walls_.push_back(w->primitiveWall());
+    }
+}
+
+/* normal stiffness of a contact between types and factor levels (the pair model's table) */
+double Growth::kn(int itype, int jtype, int li, int lj) const
+{
+  ContactTable *t = factor_->pair_table();
+  return t ? t->kn_levels(itype, jtype, li, lj) : 0.0;
+}
+
+void Growth::collect()
+{
+  const double t0 = MPI_Wtime();
+  const int nlocal = atom->nlocal;
+  const double *const radius = atom->radius;
+  grow_.clear();
+  for (int i = 0; i < nlocal; ++i)
+    if (radius[i] < factor_->regular_radius(i) * SHRUNK) grow_.push_back(i);
+  bigint mine = grow_.size();
+  MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  nb_.assign(grow_.size(), std::vector<int>());
+  tri_.assign(grow_.size(), std::vector<TriRef>());
+  hold_.resize(4 * grow_.size());
+  walls_dirty_ = true;
+  max_overlap_ratio_ = 0.0;
+  if (!grow_.empty()) {
+    std::vector<int> slot(nlocal, -1);
+    for (size_t k = 0; k < grow_.size(); ++k) {
+      slot[grow_[k]] = (int)k;
+      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
+      hold_[4 * k + 3] = radius[grow_[k]];
+    }
+    // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks
+    NeighList *list = force->pair->list;
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      const int *const jlist = list->firstneigh[i];
+      const int jnum = list->numneigh[i];
+      for (int jj = 0; jj < jnum; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (slot[i] >= 0) nb_[slot[i]].push_back(j);
+        if (j < nlocal && slot[j] >= 0) nb_[slot[j]].push_back(i);
+      }
+    }
+  }
+  t_ += MPI_Wtime() - t0;
+}
+
+/* mesh triangles near each grower, from the walls' own neighbour lists (built in pre_force) */
+void Growth::collect_wall_neighbours()
+{
+  walls_dirty_ = false;
+  const int nlocal = atom->nlocal;
+  std::vector<int> slot(nlocal, -1);
+  for (size_t k = 0; k < grow_.size(); ++k) slot[grow_[k]] = (int)k;
+  for (int f = 0; f < modify->nfix; ++f) {
+    if (strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
+    FixWallGran *w = static_cast<FixWallGran *>(modify->fix[f]);
+    if (!w->is_mesh_wall()) continue;
+    for (int m = 0; m < w->n_meshes(); ++m) {
+      FixMeshSurface *mesh = w->mesh_list()[m];
+      FixNeighlistMesh *nl = mesh->meshNeighlist();
+      if (!nl) continue;
+      const int ntri = mesh->triMesh()->sizeLocal() + mesh->triMesh()->sizeGhost();
+      for (int t = 0; t < ntri; ++t) {
+        const std::vector<int> &c = nl->get_contact_list(t);
+        for (size_t q = 0; q < c.size(); ++q)
+          if (c[q] < nlocal && slot[c[q]] >= 0) tri_[slot[c[q]]].push_back(TriRef{mesh, t});
+      }
+    }
+  }
+}
+
+/* each shrunk entity grows as far as the rule, the overlap cap and the skin allow */
+bool Growth::step(bool *reneighbor)
+{
+  *reneighbor = false;
+  if (ngrow_global_ == 0) return false;
+  const double t0 = MPI_Wtime();
+  int skin_used = 0;
+  if (walls_dirty_) collect_wall_neighbours();
+  double **const x = atom->x;
+  double **const omega = atom->omega;
+  double *const radius = atom->radius;
+  const double *const rmass = atom->rmass;
+  const int *const type = atom->type;
+  const int *const level = factor_->level();
+  const double half_skin = 0.5 * neighbor->skin;
+  const double dt = update->dt;
+  const bool relax = s_.rule == mcg::GrowthRule::Relax;
+  double ratio = 0.0, work = 0.0;
+  std::vector<double> dist;
+  for (size_t k = 0; k < grow_.size(); ++k) {
+    const int i = grow_[k];
+    const double r = radius[i], r_reg = factor_->regular_radius(i);
+    if (r >= r_reg) continue;
+    const double kii = kn(type[i], type[i], level[i], level[i]);
+    double rate_step = -1.0;
+    if (relax) {
+      // the relaxation time of the grower's own contact: a same-level partner of its mass
+      const double tc = kii > 0.0 ? M_PI * std::sqrt(0.5 * rmass[i] / kii) : 0.0;
+      rate_step = mcg::relax_rate(s_.rate, r_reg, dt, tc);
+    }
+    mcg::GrowthLimit g(r, r_reg, s_.threshold, rate_step);
+    const std::vector<int> &nb = nb_[k];
+    dist.resize(nb.size());
+    for (size_t q = 0; q < nb.size(); ++q) {
+      const int j = nb[q];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      dist[q] = std::sqrt(dx * dx + dy * dy + dz * dz);
+      g.neighbour(dist[q], radius[j], radius[j] < factor_->regular_radius(j) * SHRUNK);
+    }
+    double delta[3];
+    std::vector<double> hw;  // wall distances, for the work tally
+    for (PrimitiveWall *pw : primitive_walls_) {
+      const double h = pw->resolveContact(x[i], r, delta) + r;
+      g.wall(h);
+      if (h < r_reg) hw.push_back(h);
+    }
+    for (const TriRef &t : tri_[k]) {
+      int barysign;
+      const double h = t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r;
+      g.wall(h);
+      if (h < r_reg) hw.push_back(h);
+    }
+    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
+    const double *h = &hold_[4 * k];
+    const double disp = std::sqrt((x[i][0] - h[0]) * (x[i][0] - h[0]) + (x[i][1] - h[1]) * (x[i][1] - h[1]) +
+                                  (x[i][2] - h[2]) * (x[i][2] - h[2]));
+    const double budget = h[3] + half_skin - disp - r;
+    g.cap(budget);
+    if (s_.steps > 1) g.cap(r_reg / s_.steps);
+    const double r_new = g.radius();
+    if (r_new > r) {
+      // work done on the contacts (a growing neighbour counts its own increment)
+      for (size_t q = 0; q < nb.size(); ++q) {
+        const int j = nb[q];
+        if (r_new + radius[j] > dist[q])
+          work += mcg::growth_work(kn(type[i], type[j], level[i], level[j]), r, r_new, radius[j], dist[q]);
+      }
+      for (double hh : hw) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
+      // angular momentum kept while the moment of inertia 0.4 m r^2 grows
+      const double s = mcg::spin_scale(r, r_new);
+      for (int d = 0; d < 3; ++d) omega[i][d] *= s;
+      radius[i] = r_new;
+    }
+    // the skin left limited this jump: re-neighbour so that growth can go on
+    if (r_new < r_reg && r_new >= r + budget - 1e-15 * r_reg) skin_used = 1;
+    ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
+  }
+  max_overlap_ratio_ = ratio;
+  // collective (ngrow_global_ is the same on all ranks): the neighbour lists are rebuilt
+  // where growth ran into the skin, but no sooner than reneigh_gap steps after the last
+  // build: in a flowing bed some grower is always at its skin, and a build every step would
+  // cost more than the whole growth
+  double mine[2] = {(double)skin_used, work}, all[2];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  work_ += all[1];
+  *reneighbor = all[0] > 0.0 && neighbor->ago + 1 >= s_.reneigh_gap;
+  t_ += MPI_Wtime() - t0;
+  return true;
+}

@@ -1,0 +1,76 @@
+/* liggghts-mcg: growth of shrunk entities back to their regular size.  GPL-2.0-or-later.
+
+   The LIGGGHTS side of physics/growth.h, owned by fix mcg/factor (keyword 'growth'): after
+   every neighbour build it collects the local shrunk entities with their neighbours (the
+   pair's neighbour list) and wall elements; at the end of every step it grows each one as
+   far as the chosen rule allows, keeps its angular momentum (I omega) while the radius
+   changes, and adds up the elastic energy the growth put into the contacts (the work done
+   by growth, J). The owning fix sends the ghosts the new radii and forces a re-neighbouring
+   when growth used up the skin. */
+#ifndef MCG_GROWTH_UNIT_H
+#define MCG_GROWTH_UNIT_H
+
+#include <vector>
+
+#include "lmptype.h"
+#include "pointers.h"
+#include "growth.h"
+
+namespace LAMMPS_NS {
+class FixMcgFactor;
+class FixMeshSurface;
+class PrimitiveWall;
+}
+
+namespace LIGGGHTS_MCG {
+
+using namespace LAMMPS_NS;
+
+class Growth : protected Pointers {
+ public:
+  struct Settings {
+    double threshold = 0.0;  // overlap cap, fraction of the current diameter
+    mcg::GrowthRule rule = mcg::GrowthRule::Relax;
+    double rate = -1.0;      // relax: fraction of the regular diameter per collision time (< 0: threshold)
+    int steps = 1;           // at most r_reg / steps per step
+    int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth
+  };
+
+  Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
+
+  const Settings &settings() const { return s_; }
+  void init();     // the primitive walls of this run
+  void collect();  // after a neighbour build: the local growers and their neighbours
+  /* one growth step of every local grower; returns true when some rank grew (collective:
+     then the ghosts need the new radii); asks for a re-neighbouring through *reneighbor */
+  bool step(bool *reneighbor);
+
+  bigint growers_global() const { return ngrow_global_; }
+  double max_overlap_ratio() const { return max_overlap_ratio_; }
+  double work() const { return work_; }         // J, done by all growers so far (same on every rank)
+  void set_work(double w) { work_ = w; }        // restart
+  double seconds() const { return t_; }
+  void reset_seconds() { t_ = 0.0; }
+
+ private:
+  void collect_wall_neighbours();
+  double kn(int itype, int jtype, int li, int lj) const;
+
+  FixMcgFactor *factor_;
+  Settings s_;
+  bigint ngrow_global_;
+  std::vector<int> grow_;                   // local shrunk atoms
+  std::vector<std::vector<int> > nb_;       // their neighbours (local + ghost) from the pair list
+  std::vector<double> hold_;                // x, y, z, r at the last neighbour build
+  struct TriRef { FixMeshSurface *mesh; int tri; };
+  std::vector<std::vector<TriRef> > tri_;
+  std::vector<PrimitiveWall *> primitive_walls_;
+  bool walls_dirty_;
+  double max_overlap_ratio_;
+  double work_;
+  double t_;
+};
+
+}  // namespace LIGGGHTS_MCG
+
+#endif

@@ -1,0 +1,134 @@
+"""Level transitions that do not stir: a grain refined or bundled in empty space keeps zero
+kinetic energy (its children never touch each other), and growth keeps the angular momentum
+I omega of every growing entity, so the paper's spin rules hold at the regular size."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mcg_harness as H  # noqa: E402
+from test_mcg import DP, MP, RHO, base, single, state, STATE  # noqa: E402
+
+# per-atom angular momentum about z of a sphere, I = 0.4 m r^2
+TRACK = """variable lz atom 0.4*mass*r^2*omegaz
+compute lzsum all reduce sum v_lz
+variable wz atom omegaz
+variable ra atom r
+compute wmax all reduce max v_wz
+compute wmin all reduce min v_wz
+compute rmin all reduce min v_ra
+variable wmax equal c_wmax
+variable wmin equal c_wmin
+variable rmin equal c_rmin
+variable ket equal ke
+variable ker equal c_rke
+variable lzt equal c_lzsum
+variable nsh equal f_cg[6]
+fix track all ave/time 1 1 1 v_ket v_ker v_lzt v_wmax v_wmin v_rmin v_nsh file track.txt
+"""
+
+
+def empty_space(rule, threshold, law="l2", skin=0.0003):
+    return base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", law=law, growth=threshold, gravity=False,
+                floor=False, rule=rule, skin=skin)
+
+
+class IsolatedRefinement(unittest.TestCase):
+    """One grain at rest, no gravity, refined in empty space: its children must stay at rest
+    through their whole growth, for every ladder step and threshold."""
+
+    def check(self, rule, threshold, l_parent, k_children):
+        s = empty_space(rule, threshold) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
+        s += "run 1\n" + STATE.format(tag="before") + TRACK + """
+region zone block INF INF INF INF INF INF units box
+fix ref all mcg/refine region zone target 1 every 10
+run 3000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s)
+        b, a = state(out, "before"), state(out, "after")
+        self.assertEqual(a["n"], k_children)
+        self.assertEqual(a["nref"], 1)
+        self.assertEqual(a["shrunk"], 0, "children did not reach their regular size")
+        self.assertEqual(a["rep"], b["rep"])
+        self.assertLessEqual(abs(a["mass"] - b["mass"]), 1e-15 * b["mass"])
+        tr = H.read_table(os.path.join(wd, "track.txt"))
+        # zero kinetic energy (translation and rotation) at every step, zero momentum
+        self.assertEqual(max(r[1] for r in tr), 0.0)
+        self.assertEqual(max(r[2] for r in tr), 0.0)
+        for p in a["p"]:
+            self.assertEqual(p, 0.0)
+
+    def test_eight_children(self):
+        for rule in ("relax", "threshold"):
+            for thr in (0.015, 0.001):
+                with self.subTest(rule=rule, threshold=thr):
+                    self.check(rule, thr, 2.0, 8)
+
+    def test_intermediate_steps(self):
+        # n = 2 and n = 4 grains split into 2 and 4 primary particles
+        for rule in ("relax", "threshold"):
+            for l, k in ((2.0 ** (1.0 / 3.0), 2), (4.0 ** (1.0 / 3.0), 4)):
+                with self.subTest(rule=rule, children=k):
+                    self.check(rule, 0.015, l, k)
+
+
+class SpinThroughGrowth(unittest.TestCase):
+    """The spin rules of the paper at the regular size, I omega constant while growing."""
+
+    def test_refined_spinning_grain(self):
+        s = empty_space("relax", 0.015) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
+        s += "run 1\n" + TRACK + """
+region zone block INF INF INF INF INF INF units box
+fix ref all mcg/refine region zone target 1 every 10
+run 3000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s)
+        a = state(out, "after")
+        self.assertEqual(a["n"], 8)
+        self.assertEqual(a["shrunk"], 0)
+        tr = H.read_table(os.path.join(wd, "track.txt"))
+        born = [r for r in tr if r[0] >= 10]
+        # no translation
+        self.assertEqual(max(r[1] for r in born), 0.0)
+        # children at 200 rad/s once grown (omega l_parent / l_child)
+        # (fix ave/time writes 6 significant digits)
+        self.assertAlmostEqual(tr[-1][4], 200.0, delta=2e-6 * 200)
+        self.assertAlmostEqual(tr[-1][5], 200.0, delta=2e-6 * 200)
+        # they were born shrunk, so faster, and I omega did not change while they grew
+        self.assertLess(born[0][6], 0.5 * DP * 0.999, "children were not born shrunk")
+        self.assertGreater(born[0][4], 200.0 * 1.01)
+        lz = [r[3] for r in born]
+        self.assertLess((max(lz) - min(lz)) / max(lz), 2e-6)
+        # the paper's rule at the regular size: 8 children of l = 1 at 2 omega hold half the
+        # parent's spin angular momentum
+        lz_parent = 0.4 * 8 * MP * DP ** 2 * 100.0
+        self.assertAlmostEqual(lz[-1] / lz_parent, 0.5, delta=5e-6)
+
+    def test_merged_spinning_pair(self):
+        # a small skin: the growth from r to cbrt(2) r takes several neighbour builds
+        s = empty_space("relax", 0.015, law="l2", skin=0.0001)
+        s += single(1, 0.0095, 0.01, 0.01, DP) + single(2, 0.0105 + 1e-5, 0.01, 0.01, DP)
+        s += "set atom 1 omegaz 100\nset atom 2 omegaz 100\n"
+        s += "run 1\n" + TRACK + """
+region zone block INF INF INF INF INF INF units box
+fix coa all mcg/coarsen region zone target $(2^(1/3)) every 10
+run 3000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s)
+        a = state(out, "after")
+        self.assertEqual(a["n"], 1)
+        self.assertEqual(a["ncoa"], 1)
+        self.assertEqual(a["shrunk"], 0)
+        tr = H.read_table(os.path.join(wd, "track.txt"))
+        born = [r for r in tr if r[0] >= 10]
+        # at the regular size (omega1 + omega2) / (2 cbrt 2)
+        self.assertAlmostEqual(tr[-1][4], 200.0 / (2 * 2 ** (1 / 3.0)), delta=2e-6 * 80)
+        self.assertGreater(born[0][4], 1.2 * tr[-1][4], "the merged grain was not born shrunk and faster")
+        lz = [r[3] for r in born]
+        self.assertLess((max(lz) - min(lz)) / max(lz), 2e-6)
+        self.assertEqual(max(r[1] for r in born), 0.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
