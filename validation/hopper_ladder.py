@@ -8,14 +8,19 @@ rank count and machine (so their timings compare), then writes results.csv and t
   cost.png       |delta| against normalised computation time, the paper's points overlaid
   placement.png  delta against the distance of the finest zone from the orifice (orifice sizes)
   snapshots.png  a mid-discharge snapshot of each variant coloured by CG factor (Fig. 6 / 8)
+  transitions.png  kinetic energy and solid fraction in the lowest two slot widths, shrunk mass
+                 share in the slot (only where discharge.txt has these columns)
 Each run's output goes to runs/<name>/ (not committed): log, discharge.txt, snapshots, its wall
-time and the git revision it ran at.
+time and the git revision it ran at. A variant with seeds runs once per seed (-var seed), in
+runs/<name>_s<k>/ (k = 1, 2, ...), and is reported as the mean over its seeds with the standard
+error of that mean; the single seeds show as grey dots in the figures.
 """
 import argparse
 import csv
 import os
 import subprocess
 import sys
+import textwrap
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -24,8 +29,10 @@ import hopper_discharge as HD  # noqa: E402
 
 
 class Variant:
-    def __init__(self, name, label, var, lmin, lfill, paper_delta=None, paper_tnorm=None, zone_dist=None, main=True):
+    def __init__(self, name, label, var, lmin, lfill, paper_delta=None, paper_tnorm=None, zone_dist=None, main=True,
+                 seeds=None):
         self.name, self.label, self.var, self.lmin, self.lfill = name, label, var, lmin, lfill
+        self.seeds = seeds          # None: one run (runs/<name>); else one run per seed (runs/<name>_s<k>)
         self.paper_delta, self.paper_tnorm = paper_delta, paper_tnorm
         self.zone_dist = zone_dist  # finest zone's distance from the orifice, in orifice sizes
         self.main = main            # in the deviation/cost/snapshot figures (else: placement study only)
@@ -48,12 +55,31 @@ def git_revision():
     return rev + ("+uncommitted" if dirty else "")
 
 
+def seed_runs(v, nmax=None):
+    """(run folder name, seed) of each run of a variant: (name, None) without seeds, else
+    (name_s<k>, seed k) for the first nmax seeds (all if nmax is None)"""
+    if v.seeds is None:
+        return [(v.name, None)]
+    seeds = v.seeds if nmax is None else v.seeds[:nmax]
+    return [("%s_s%d" % (v.name, k), s) for k, s in enumerate(seeds, 1)]
+
+
 def run_one(case, v, args):
-    out = os.path.join(case.here, "runs", v.name)
+    """run a variant: its one run, or each of its seed runs that has not finished yet"""
+    for name, seed in seed_runs(v, args.seeds):
+        out = os.path.join(case.here, "runs", name)
+        if seed is not None and os.path.exists(os.path.join(out, "wall_s")):
+            print("%-10s skipped: finished run there already (wall_s)" % name, flush=True)
+            continue
+        _run(case, v, args, name, {} if seed is None else {"seed": str(seed)})
+
+
+def _run(case, v, args, name, extra):
+    out = os.path.join(case.here, "runs", name)
     os.makedirs(out, exist_ok=True)
     cmd = [args.bin, "-in", case.script, "-echo", "none", "-log", os.path.join(out, "log.liggghts"),
            "-var", "out", out, "-var", "tend", str(args.tend), "-var", "size", "small"]
-    for k, val in v.var.items():
+    for k, val in list(v.var.items()) + list(extra.items()):
         cmd += ["-var", k, val]
     if args.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
@@ -63,12 +89,12 @@ def run_one(case, v, args):
     wall = time.time() - t0
     open(os.path.join(out, "stdout.txt"), "wb").write(p.stdout)
     if p.returncode != 0:
-        sys.exit("run %s failed:\n%s" % (v.name, p.stdout.decode()[-3000:]))
+        sys.exit("run %s failed:\n%s" % (name, p.stdout.decode()[-3000:]))
     with open(os.path.join(out, "wall_s"), "w") as f:
         f.write("%.2f\n" % wall)
     with open(os.path.join(out, "revision"), "w") as f:
         f.write(git_revision() + "\n")
-    print("%-10s %.1f s" % (v.name, wall), flush=True)
+    print("%-10s %.1f s" % (name, wall), flush=True)
 
 
 def loop_time(log):
@@ -88,21 +114,58 @@ def represented0(log, lfill):
     return float("nan")
 
 
+DIAG = ("ke_low_J", "solid_fraction_low", "shrunk_mass_share_slot")  # discharge.txt columns 6-8 (new runs)
+
+
+def _mean(xs):
+    return sum(xs) / len(xs)
+
+
+def collect_run(case, v, out, args):
+    """rate, window, timing and entities of one run in folder out"""
+    d = HD.read(os.path.join(out, "discharge.txt"))
+    r, se, t0, t1 = HD.rate(d, args.t0, None, 5)
+    ents = [x[2] for x in d if x[0] >= t0]
+    win = [x for x in d if t0 <= x[0] <= t1]
+    diag = None
+    if win and all(len(x) >= 8 for x in win):  # the diagnostics, over the steady window
+        diag = dict((k, _mean([x[5 + i] for x in win])) for i, k in enumerate(DIAG))
+    log = os.path.join(out, "log.liggghts")
+    rev = os.path.join(out, "revision")
+    return dict(rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log, v.lfill), entities_mean=_mean(ents),
+                loop_s=loop_time(log), wall_s=float(open(os.path.join(out, "wall_s")).read()),
+                revision=open(rev).read().strip() if os.path.exists(rev) else "unknown", data=d, diag=diag, dir=out)
+
+
 def collect(case, args):
     rows = []
     for v in case.variants:
-        out = os.path.join(case.here, "runs", v.name)
-        if not os.path.exists(os.path.join(out, "wall_s")):
+        names = seed_runs(v, args.seeds)
+        done = [n for n, _ in names if os.path.exists(os.path.join(case.here, "runs", n, "wall_s"))]
+        if not done:
             print("no finished run for %s: left out" % v.name)
             continue
-        d = HD.read(os.path.join(out, "discharge.txt"))
-        r, se, t0, t1 = HD.rate(d, args.t0, None, 5)
-        ents = [x[2] for x in d if x[0] >= t0]
-        log = os.path.join(out, "log.liggghts")
-        rows.append(dict(v=v, rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log, v.lfill),
-                         entities_mean=sum(ents) / len(ents), dt=case.dt_of_lmin(v.lmin), loop_s=loop_time(log),
-                         wall_s=float(open(os.path.join(out, "wall_s")).read()),
-                         revision=open(os.path.join(out, "revision")).read().strip(), data=d))
+        if len(done) < len(names):
+            print("%s: no finished run in %s: left out of its mean" % (v.name, ", ".join(
+                n for n, _ in names if n not in done)))
+        runs = [collect_run(case, v, os.path.join(case.here, "runs", n), args) for n in done]
+        rates = [x["rate"] for x in runs]
+        n = len(runs)
+        if n > 1:  # standard error of the mean over the seeds
+            mean = _mean(rates)
+            se = (sum((r - mean) ** 2 for r in rates) / (n - 1) / n) ** 0.5
+        else:
+            se = runs[0]["se"]
+        with_diag = [x["diag"] for x in runs if x["diag"] is not None]
+        diag = dict((k, _mean([x[k] for x in with_diag])) for k in DIAG) if with_diag else None
+        revs = sorted(set(x["revision"] for x in runs))
+        rows.append(dict(v=v, rate=_mean(rates), se=se, t0=runs[0]["t0"], t1=min(x["t1"] for x in runs),
+                         rep0=_mean([x["rep0"] for x in runs]),
+                         entities_mean=_mean([x["entities_mean"] for x in runs]), dt=case.dt_of_lmin(v.lmin),
+                         loop_s=_mean([x["loop_s"] for x in runs]), wall_s=_mean([x["wall_s"] for x in runs]),
+                         wall_sum=sum(x["wall_s"] for x in runs), revision="/".join(revs), revisions=revs,
+                         data=runs[0]["data"], dir=runs[0]["dir"], seed_rates=rates, diag=diag,
+                         seed_diag=with_diag))
     if not rows or rows[0]["v"] is not case.variants[0]:
         sys.exit("the reference run (%s) is missing" % case.variants[0].name)
     ref = rows[0]
@@ -110,6 +173,7 @@ def collect(case, args):
         x["delta"] = (x["rate"] - ref["rate"]) / ref["rate"]
         x["delta_se"] = 0.0 if x is ref else abs(x["rate"] / ref["rate"]) * (
             (x["se"] / x["rate"]) ** 2 + (ref["se"] / ref["rate"]) ** 2) ** 0.5
+        x["seed_deltas"] = [(r - ref["rate"]) / ref["rate"] for r in x["seed_rates"]]  # against the reference mean
         x["t_norm"] = x["loop_s"] / ref["loop_s"]
         x["n_norm"] = x["entities_mean"] / ref["entities_mean"]
         x["dt_ratio"] = ref["dt"] / x["dt"]
@@ -118,8 +182,8 @@ def collect(case, args):
 
 
 def write_csv(case, rows, args, argv):
-    revs = sorted(set(x["revision"] for x in rows))
-    total_wall = sum(x["wall_s"] for x in rows)
+    revs = sorted(set(r for x in rows for r in x["revisions"]))
+    total_wall = sum(x["wall_sum"] for x in rows)
     path = os.path.join(case.here, "results.csv")
     rel = os.path.relpath(os.path.join(case.here, "run_ladder.py"), ROOT)
     with open(path, "w", newline="") as f:
@@ -127,11 +191,14 @@ def write_csv(case, rows, args, argv):
         f.write("# git revision of the runs: %s; ladder wall time %.0f s (sum of the runs); %d rank(s); %s; "
                 "runs one after the other on 1 core of a 2-core machine\n" % (", ".join(revs), total_wall, args.np,
                                                                             case.size_note))
+        if any(x["v"].seeds is not None for x in rows):
+            f.write("# seeded variants (n_seeds filled in): the mean over the seeds, its standard error from the "
+                    "scatter between them (one seed: the block error); timings and entities the mean over the seeds\n")
         w = csv.writer(f)
         w.writerow(["variant", "rate_kg_s", "rate_stderr_kg_s", "delta", "delta_stderr", "paper_delta",
                     "zone_distance_orifice_sizes", "window_t0_s", "window_t1_s", "primary_particles_at_opening",
                     "mean_entities", "dt_s", "loop_time_s", "wall_s", "t_norm", "paper_t_norm", "entities_norm",
-                    "dt_ratio", "t_norm_over_entities_x_dt_ratio"])
+                    "dt_ratio", "t_norm_over_entities_x_dt_ratio", "n_seeds", "seed_rates_kg_s"] + list(DIAG))
         for x in rows:
             v = x["v"]
             w.writerow([v.label, "%.5g" % x["rate"], "%.2g" % x["se"], "%.4f" % x["delta"], "%.4f" % x["delta_se"],
@@ -140,7 +207,10 @@ def write_csv(case, rows, args, argv):
                         "%.3g" % x["t0"], "%.3g" % x["t1"], "%.0f" % x["rep0"], "%.0f" % x["entities_mean"],
                         "%.3g" % x["dt"], "%.1f" % x["loop_s"], "%.1f" % x["wall_s"], "%.4f" % x["t_norm"],
                         "" if v.paper_tnorm is None else v.paper_tnorm, "%.4f" % x["n_norm"], "%.3g" % x["dt_ratio"],
-                        "%.3f" % (x["t_norm"] / x["cost_model"])])
+                        "%.3f" % (x["t_norm"] / x["cost_model"]),
+                        "" if v.seeds is None else len(x["seed_rates"]),
+                        "" if v.seeds is None else ";".join("%.5g" % r for r in x["seed_rates"])]
+                       + ["" if x["diag"] is None else "%.4g" % x["diag"][k] for k in DIAG])
     print(open(path).read())
 
 
@@ -149,6 +219,11 @@ def _save(fig, case, name):
     fig.savefig(os.path.join(case.here, name), dpi=120)
     import matplotlib.pyplot as plt
     plt.close(fig)
+
+
+def _tick(label):
+    """a long variant label on two lines"""
+    return textwrap.fill(label, 16) if len(label) > 22 else label
 
 
 def plots(case, rows):
@@ -170,8 +245,14 @@ def plots(case, rows):
     ax.bar([i - 0.2 for i in xs], [shown[i]["delta"] for i in xs], 0.4, yerr=[shown[i]["delta_se"] for i in xs],
            label="this work (reduced case)", capsize=3)
     ax.bar([i + 0.2 for i in xs], [shown[i]["v"].paper_delta or 0.0 for i in xs], 0.4, label="Brandt et al. 2024")
-    ax.set_xticks(list(xs))
-    ax.set_xticklabels([shown[i]["v"].label for i in xs], fontsize=8)
+    seeded = [i for i in range(len(shown)) if shown[i]["v"].seeds is not None]
+    for i in seeded:  # the single seeds against the reference mean (at 0: the reference's own)
+        ds = shown[i]["seed_deltas"]
+        ax.plot([i + (0.0 if i == 0 else -0.08)] * len(ds), ds, "o", ms=3.5, color="0.5", mec="0.2", mew=0.5,
+                zorder=3, label="single seeds" if i == seeded[0] else None)
+    ticks = ([0] if 0 in seeded else []) + list(xs)
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([_tick(shown[i]["v"].label) for i in ticks], fontsize=8)
     ax.axhline(0, color="k", lw=0.8)
     ax.set_ylabel("relative deviation of the discharge rate\nagainst " + case.ref_label)
     ax.legend(fontsize=8)
@@ -183,6 +264,11 @@ def plots(case, rows):
         ax.errorbar(x["t_norm"], abs(x["delta"]), yerr=x["delta_se"], fmt="o", color=c, label=x["v"].label)
         if x["v"].paper_tnorm is not None and x["v"].paper_delta is not None:
             ax.plot(x["v"].paper_tnorm, abs(x["v"].paper_delta), "s", mfc="none", color=c)
+    seeded = [x for x in shown if x["v"].seeds is not None]
+    for x in seeded:  # the single seeds beside the mean (the reference's at t/t_ref = 1)
+        ds = [abs(d) for d in x["seed_deltas"]]
+        ax.plot([x["t_norm"] * (1.0 if x is shown[0] else 1.1)] * len(ds), ds, "o", ms=3, color="0.5", mec="0.2",
+                mew=0.5, label="single seeds" if x is seeded[0] else None)
     ax.plot([], [], "ks", mfc="none", label="paper (open squares)")
     ax.set_xscale("log")
     ax.set_xlabel("computation time / %s computation time" % case.ref_label)
@@ -204,6 +290,9 @@ def plots(case, rows):
             for x in xs_:
                 ax.annotate("t/t_ref %.3f" % x["t_norm"], (x["v"].zone_dist, x["delta"]), fontsize=7,
                             textcoords="offset points", xytext=(4, 4))
+                if x["v"].seeds is not None:
+                    ax.plot([x["v"].zone_dist + 0.03] * len(x["seed_deltas"]), x["seed_deltas"], "o", ms=3, color="0.5",
+                            mec="0.2", mew=0.5, zorder=3)
         ax.axhline(0, color="k", lw=0.8)
         ax.set_xlabel("height of the finest refinement zone above the orifice [orifice sizes]")
         ax.set_ylabel("relative deviation of the discharge rate")
@@ -215,7 +304,7 @@ def plots(case, rows):
     sc = None
     px, pz = case.projection
     for ax, x in zip(axes, shown):
-        d = os.path.join(case.here, "runs", x["v"].name)
+        d = x["dir"]  # a seeded variant: its first seed run
         snaps = sorted((f for f in os.listdir(d) if f.startswith("snap.")), key=lambda f: int(f.split(".")[1]))
         if not snaps:
             continue
@@ -232,7 +321,7 @@ def plots(case, rows):
         pts_per_m = 2.6 * 72 * 0.75 / width  # marker areas in pt^2 that match the grain sizes
         sc = ax.scatter([p[px] for p in data], [p[pz] for p in data], s=[(1.6 * p["radius"] * pts_per_m) ** 2 for p in data],
                         c=[p["f_cgFactor"] for p in data], cmap="viridis", vmin=1, vmax=case.lmax_color, lw=0)
-        ax.set_title(x["v"].label, fontsize=9)
+        ax.set_title(_tick(x["v"].label), fontsize=9)
         ax.set_aspect("equal")
         ax.set_xlabel(px + " [m]")
     axes[0].set_ylabel(pz + " [m]")
@@ -240,6 +329,24 @@ def plots(case, rows):
         fig.colorbar(sc, ax=list(axes), label="CG factor")
     fig.savefig(os.path.join(case.here, "snapshots.png"), dpi=110)
     plt.close(fig)
+
+    diag = [x for x in rows if x["diag"] is not None]
+    if diag:
+        fig, axes = plt.subplots(1, 3, figsize=(max(9.0, 3 * (0.45 * len(diag) + 1)), 4))
+        titles = ("kinetic energy, lowest two slot widths [J]", "solid fraction, lowest two slot widths",
+                  "shrunk mass share in the slot")
+        for ax, k, t in zip(axes, DIAG, titles):
+            ax.bar(range(len(diag)), [x["diag"][k] for x in diag], 0.6, color="C0")
+            for i, x in enumerate(diag):
+                if x["v"].seeds is not None:
+                    ax.plot([i] * len(x["seed_diag"]), [y[k] for y in x["seed_diag"]], "o", ms=3, color="0.5",
+                            mec="0.2", mew=0.5)
+            ax.set_xticks(range(len(diag)))
+            ax.set_xticklabels([x["v"].label for x in diag], fontsize=7, rotation=35, ha="right")
+            ax.set_title(t, fontsize=9)
+        fig.suptitle(case.title + ": next to the slot, steady window (bars: mean over seeds; dots: single seeds)",
+                     fontsize=9)
+        _save(fig, case, "transitions.png")
 
 
 def main(case, argv=None):
@@ -258,8 +365,12 @@ def main(case, argv=None):
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="run only these variants (the rest keep their earlier runs)")
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--seeds", type=int, metavar="N",
+                    help="run and collect only the first N seeds of each variant with seeds (default: all)")
     ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts")))
     args = ap.parse_args(argv)
+    if args.seeds is not None and args.seeds < 1:
+        sys.exit("--seeds needs at least 1")
     known = [v.name for v in case.variants]
     for n in args.only or []:
         if n not in known:

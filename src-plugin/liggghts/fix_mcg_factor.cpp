@@ -41,6 +41,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   fix_factor_(NULL),
   levels_(FACTOR_TOL),
   version_(0),
+  min_mass_version_(-1),
   max_levels_(16),
   unit_only_caller_(NULL),
   level_(NULL),
@@ -388,8 +389,8 @@ void FixMcgFactor::refresh(bool setup)
     // snap local atoms to the level values
     for (int i = 0; i < nlocal; ++i) l[i] = levels_.factor(levels_.find(l[i]));
     refresh_min_mass();
-  } else if (setup) {
-    refresh_min_mass();
+  } else if (setup || min_mass_version_ != version_) {
+    refresh_min_mass();  // also after levels added by the zones (add_levels)
   }
   // ghosts are new after every re-neighbouring: give them the owners' factors (the factor of
   // an atom never changes, so once per re-neighbouring is enough)
@@ -469,6 +470,7 @@ void FixMcgFactor::error_all_from_any(bool mine, const char *msg)
 
 void FixMcgFactor::refresh_min_mass()
 {
+  min_mass_version_ = version_;
   const int ntypes = atom->ntypes;
   std::vector<double> local((ntypes + 1) * max_levels_, 1e300), global(local.size());
   const double *const l = fix_factor_->vector_atom;

@@ -115,6 +115,7 @@ class FixMcgFactor : public Fix {
   std::vector<double> dp_;  // per type, index 1..ntypes
   mcg::LevelSet levels_;
   int version_;
+  int min_mass_version_;  // levels version of the last min_mass refresh
   int max_levels_;
   const char *unit_only_caller_;
   int *level_;

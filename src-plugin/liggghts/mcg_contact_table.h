@@ -36,15 +36,16 @@ class ContactTable : protected Pointers {
  public:
   ContactTable(LAMMPS *lmp, bool is_wall) :
     Pointers(lmp), is_wall_(is_wall), report_(true), fix_(NULL), nt1_(0), nlev_(0), version_(-1),
-    scaling_(mcg::Scaling::Off), dt_fraction_(0.1)
+    scaling_(mcg::Scaling::Off), mixing_(mcg::Mixing::Restitution), dt_fraction_(0.1)
   {}
 
   /* at init: read and check the primary properties; find the factor fix */
   void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller,
-               bool report = true)
+               bool report = true, mcg::Mixing mixing = mcg::Mixing::Restitution)
   {
     report_ = report;
     scaling_ = s;
+    mixing_ = mixing;
     dt_fraction_ = dt_fraction;
     caller_ = caller;
     const int nt = registry.max_type();
@@ -152,9 +153,13 @@ class ContactTable : protected Pointers {
     for (int a = 0; a < nlev_; ++a)
       for (int b = 0; b < nlev_; ++b)
         for (int i = 1; i < nt1_; ++i)
-          for (int j = 1; j < nt1_; ++j)
+          for (int j = 1; j < nt1_; ++j) {
+            // params mixing needs the regular masses of both levels (the lightest present)
+            const double ma = fix_ && !is_wall_ ? fix_->min_mass(i, a) : 0.0;
+            const double mb = fix_ && !is_wall_ ? fix_->min_mass(j, b) : 0.0;
             tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j] =
-                mcg::coeffs(mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_));
+                mcg::mixed_coeffs(primary_[i * nt1_ + j], f[a], f[b], scaling_, mixing_, ma, mb);
+          }
     if (fix_ && report_) check_timestep(f);
   }
 
@@ -163,8 +168,9 @@ class ContactTable : protected Pointers {
      Mixed pairs count: under l3 and SDS a 1 / 4 contact is 4 x shorter than a 1 / 1 one. */
   void check_timestep(const std::vector<double> &f)
   {
-    double tmin = 0.0;
-    int amin = -1, bmin = -1, imin = 0, jmin = 0;
+    double tmin = 0.0, stab = 0.0;
+    int amin = -1, bmin = -1, imin = 0, jmin = 0, sa = -1, sb = -1, si = 0, sj = 0;
+    const double dt = update->dt;
     for (int a = 0; a < nlev_; ++a)
       for (int b = is_wall_ ? a : 0; b < (is_wall_ ? a + 1 : nlev_); ++b)
         for (int i = 1; i < nt1_; ++i)
@@ -178,18 +184,30 @@ class ContactTable : protected Pointers {
             if (p.kn <= 0.0) continue;
             const double tc = mcg::undamped_collision_time(p.kn, meff);
             if (amin < 0 || tc < tmin) { tmin = tc; amin = a; bmin = b; imin = i; jmin = j; }
+            const mcg::ContactCoeffs &c = tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j];
+            const double st = mcg::dashpot_stability(c.cn * std::sqrt(meff), meff, dt);
+            if (sa < 0 || st > stab) { stab = st; sa = a; sb = b; si = i; sj = j; }
           }
-    if (amin < 0 || comm->me != 0) return;
-    const double dt = update->dt;
+    if (amin < 0) return;
+    if (stab >= 2.0) {
+      char pairname[160], msg[400];
+      name_pair(pairname, sizeof pairname, f, sa, sb, si, sj);
+      snprintf(msg, sizeof msg, "%s: the dashpot of the contact %s is unstable at dt %g: gamma dt / m_eff = %.3g >= 2; "
+               "reduce the time step", caller_, pairname, dt, stab);
+      error->all(FLERR, msg);
+    }
+    if (comm->me != 0) return;
     char pairname[160];
-    if (is_wall_)
-      snprintf(pairname, sizeof pairname, "factor %.4g with a wall of type %d, type %d", f[amin], jmin, imin);
-    else
-      snprintf(pairname, sizeof pairname, "factors %.4g / %.4g, types %d-%d", f[amin], f[bmin], imin, jmin);
+    name_pair(pairname, sizeof pairname, f, amin, bmin, imin, jmin);
     char msg[400];
     snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s (%s), dt/t_c = %.3g", caller_,
              mcg::scaling_name(scaling_), tmin, pairname, dt / tmin);
     mcg_log_line(screen, logfile, msg);
+    if (mixing_ == mcg::Mixing::Params && !is_wall_ && nlev_ > 1) {
+      snprintf(msg, sizeof msg, "%s: mixed-factor damping by the mean of the same-factor dampings (mixing params)",
+               caller_);
+      mcg_log_line(screen, logfile, msg);
+    }
     if (dt > dt_fraction_ * tmin) {
       char w[500];
       snprintf(w, sizeof w, "%s: time step %g exceeds %g of the shortest collision time %g (%s): "
@@ -199,10 +217,19 @@ class ContactTable : protected Pointers {
     }
   }
 
+  void name_pair(char *buf, size_t n, const std::vector<double> &f, int a, int b, int i, int j) const
+  {
+    if (is_wall_)
+      snprintf(buf, n, "factor %.4g with a wall, types %d-%d", f[a], i, j);
+    else
+      snprintf(buf, n, "factors %.4g / %.4g, types %d-%d", f[a], f[b], i, j);
+  }
+
   bool is_wall_, report_;
   FixMcgFactor *fix_;
   int nt1_, nlev_, version_;
   mcg::Scaling scaling_;
+  mcg::Mixing mixing_;
   double dt_fraction_;
   const char *caller_;
   std::vector<mcg::ContactParams> primary_;

@@ -36,6 +36,22 @@ inline void register_scaling(Settings &s, mcg::Scaling &target)
   if (e) e->registerTarget(target);
 }
 
+/* 'mixing restitution|params' of the normal model: the damping of a mixed-factor contact */
+inline void register_mixing(Settings &s, mcg::Mixing &target)
+{
+  std::map<std::string, Setting *> &m = settings_map(s);
+  const std::string name("mixing");
+  if (m.find(name) == m.end()) {
+    EnumSetting<mcg::Mixing> *e = new EnumSetting<mcg::Mixing>(name);
+    e->addOption("restitution", mcg::Mixing::Restitution);
+    e->addOption("params", mcg::Mixing::Params);
+    e->setDefault("restitution");
+    m[name] = e;
+  }
+  EnumSetting<mcg::Mixing> *e = dynamic_cast<EnumSetting<mcg::Mixing> *>(m[name]);
+  if (e) e->registerTarget(target);
+}
+
 }  // namespace LIGGGHTS_MCG
 
 #endif

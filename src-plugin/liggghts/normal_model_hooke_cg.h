@@ -1,11 +1,12 @@
 /* liggghts-mcg: CG-aware linear spring-dashpot normal model.  GPL-2.0-or-later.
 
-   pair_style gran model hooke/cg scaling l2|l3|sds|sds-fric|off [tangential_damping on|off]
-                  [limitForce on|off] [timestep_fraction f] tangential history/cg ...
+   pair_style gran model hooke/cg scaling l2|l3|sds|sds-fric|off [mixing restitution|params]
+                  [tangential_damping on|off] [limitForce on|off] [timestep_fraction f]
+                  tangential history/cg ...
 
    kn, kt per type pair for primary particles (property/global peratomtypepair 'kn', 'kt'),
    damping from 'coefficientRestitution' and the effective mass of the actual pair, scaled
-   per entity factor (fix mcg/factor) by the chosen law; see doc/hooke_cg.txt. */
+   per entity factor (fix mcg/factor) by the chosen law; see doc/gran_model_hooke_cg.txt. */
 #ifdef NORMAL_MODEL
 NORMAL_MODEL(HOOKE_CG,hooke/cg,20)
 #else
@@ -26,12 +27,14 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
  public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c) :
     NormalModelBase(lmp, hsetup, c), table_(lmp, c->is_wall()), cmb_(c),
-    scaling_(mcg::Scaling::Off), tangential_damping_(true), limit_force_(false), dt_fraction_(0.1)
+    scaling_(mcg::Scaling::Off), mixing_(mcg::Mixing::Restitution), tangential_damping_(true), limit_force_(false),
+    dt_fraction_(0.1)
   {}
 
   void registerSettings(Settings &settings)
   {
     LIGGGHTS_MCG::register_scaling(settings, scaling_);
+    LIGGGHTS_MCG::register_mixing(settings, mixing_);
     settings.registerOnOff("tangential_damping", tangential_damping_, true);
     settings.registerOnOff("limitForce", limit_force_, false);
     settings.registerDoubleSetting("timestep_fraction", dt_fraction_, 0.1);
@@ -49,7 +52,8 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
     // friction scaling lives in the tangential model: stock 'history' would not apply it
     if (scaling_ == mcg::Scaling::SDSFric && cmb_->get_history_offset("mcg_tangential_history_cg") < 0)
       error->all(FLERR, "model hooke/cg: 'scaling sds-fric' scales the friction coefficient: use 'tangential history/cg'");
-    table_.connect(registry, scaling_, dt_fraction_, cmb_->is_wall() ? "model hooke/cg (wall)" : "model hooke/cg");
+    table_.connect(registry, scaling_, dt_fraction_, cmb_->is_wall() ? "model hooke/cg (wall)" : "model hooke/cg", true,
+                   mixing_);
   }
 
   inline double stressStrainExponent() { return 1.; }
@@ -99,6 +103,7 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
   LIGGGHTS_MCG::ContactTable table_;
   ContactModelBase *cmb_;
   mcg::Scaling scaling_;
+  mcg::Mixing mixing_;
   bool tangential_damping_;
   bool limit_force_;
   double dt_fraction_;

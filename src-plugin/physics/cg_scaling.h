@@ -16,8 +16,12 @@
  * For same-factor grains of regular mass this reproduces the paper's gamma scalings
  * (l^3 gamma_p for l3, l^2 gamma_p for l2; for SDS the ratio gamma_t/gamma_n is kept).
  * A contact of different factors uses the arithmetic mean of the two same-factor sets
- * (kn, kt, e, mu); its damping then follows from the mean e and the actual m_eff.
+ * (kn, kt, mu) and, for its damping, one of two mixing rules:
+ *   restitution  the mean e; the damping follows from it and the actual m_eff;
+ *   params       the mean of the two same-factor dampings gamma_a, gamma_b themselves (the
+ *                paper, 3.2), each of a same-factor pair of regular masses m_a, m_b.
  * A wall contact uses the entity's own same-factor set.
+ * SDS restitution e_p^(l^1.5) is kept above E_MIN (no underflow to 0 for large factors).
  */
 #ifndef MCG_CG_SCALING_H
 #define MCG_CG_SCALING_H
@@ -28,6 +32,11 @@
 namespace mcg {
 
 enum class Scaling { Off = 0, L2, L3, SDS, SDSFric };
+enum class Mixing { Restitution = 0, Params };
+
+/* smallest restitution a scaled set may have: e_p^(l^1.5) underflows to 0 for large l
+   (e_p 0.8, l 32: 1e-41), and zeta(0) is 0/0 */
+constexpr double E_MIN = 1e-6;
 
 inline bool parse_scaling(const char *name, Scaling &s)
 {
@@ -119,7 +128,7 @@ inline ContactParams same_factor(const ContactParams &p, double l, Scaling s)
     case Scaling::SDS:
     case Scaling::SDSFric:
       g.kn = l3 * p.kn; g.kt = l3 * p.kt;
-      g.e = std::pow(p.e, std::sqrt(l3));
+      g.e = std::max(E_MIN, std::pow(p.e, std::sqrt(l3)));
       if (s == Scaling::SDSFric) g.mu = p.mu / std::sqrt(l);
       break;
   }
@@ -150,6 +159,26 @@ inline ContactCoeffs coeffs(const ContactParams &c)
   const double z2 = 2.0 * damping_ratio(c.e);
   return ContactCoeffs{c.kn, c.kt, c.mu, z2 * std::sqrt(c.kn), z2 * std::sqrt(c.kt)};
 }
+
+/* coefficients of a contact between factors la and lb under a mixing rule. ma, mb: regular
+   masses of the two entities (params mixing; <= 0: unknown, then the restitution rule). With
+   params, gamma = (gamma_a + gamma_b) / 2 exactly for a pair of regular masses. */
+inline ContactCoeffs mixed_coeffs(const ContactParams &p, double la, double lb, Scaling s, Mixing mix, double ma,
+                                  double mb)
+{
+  ContactCoeffs c = coeffs(mixed_factor(p, la, lb, s));
+  if (mix != Mixing::Params || la == lb || !(ma > 0.0) || !(mb > 0.0)) return c;
+  const ContactParams a = same_factor(p, la, s), b = same_factor(p, lb, s);
+  const double gna = gamma_from_restitution(a.kn, 0.5 * ma, a.e), gnb = gamma_from_restitution(b.kn, 0.5 * mb, b.e);
+  const double gta = gamma_from_restitution(a.kt, 0.5 * ma, a.e), gtb = gamma_from_restitution(b.kt, 0.5 * mb, b.e);
+  const double sqrt_meff = std::sqrt(ma * mb / (ma + mb));
+  c.cn = 0.5 * (gna + gnb) / sqrt_meff;
+  c.ct = 0.5 * (gta + gtb) / sqrt_meff;
+  return c;
+}
+
+/* an explicit (velocity Verlet) dashpot is unstable when gamma dt / m_eff = 2 zeta w0 dt >= 2 */
+inline double dashpot_stability(double gamma, double meff, double dt) { return gamma * dt / meff; }
 
 }  // namespace mcg
 

@@ -35,16 +35,17 @@ fix  m3 all property/global coefficientRestitution peratomtypepair 2 {e} {e} {e}
 fix  m4 all property/global coefficientFriction peratomtypepair 2 {mu} {mu} {mu} {mu}
 fix  m5 all property/global coefficientRollingFriction peratomtypepair 2 {mur} {mur} {mur} {mur}
 fix  cg all mcg/factor dp {dp}
-pair_style  gran model hooke/cg tangential history/cg {rolling} scaling {law} {limit}
+pair_style  gran model hooke/cg tangential history/cg {rolling} scaling {law} {limit} {mixing}
 pair_coeff  * *
 timestep    {dt}
 """
 
 
-def header(law, dt, skin, e=E, mu=MU, mur=0.0, rolling=False, limit=False):
+def header(law, dt, skin, e=E, mu=MU, mur=0.0, rolling=False, limit=False, mixing=None):
     return HEADER.format(kn=KN, kt=KT, e=e, mu=mu, mur=mur, dp=DP, law=law, dt=dt, skin=skin,
                          rolling="rolling_friction cdt" if rolling else "",
-                         limit="limitForce on" if limit else "")
+                         limit="limitForce on" if limit else "",
+                         mixing="mixing %s" % mixing if mixing else "")
 
 
 def measure(rows, rsum):
@@ -55,39 +56,70 @@ def measure(rows, rsum):
     return cr, max(ov)
 
 
-def two_body(law, l1, l2, v=0.5, e=E, nprocs=1):
+def two_body(law, l1, l2, v=0.5, e=E, nprocs=1, mixing=None, steps_per_tc=500.0, vt=0.0):
     m1, m2 = mass(l1), mass(l2)
     meff = m1 * m2 / (m1 + m2)
     kn, _, e_mix, _ = mixed(law, l1, l2, e)
+    if mixing == "params" and l1 != l2:
+        e_mix = params_restitution(law, l1, l2, e)
     tc = H.t_collision(kn, meff, e_mix)
-    dt = tc / 500.0
+    dt = tc / steps_per_tc
     r1, r2 = l1 * DP / 2, l2 * DP / 2
     gap = 0.2 * v * tc
-    script = header(law, dt, skin=0.5 * DP, e=e) + """
+    script = header(law, dt, skin=0.5 * DP, e=e, mixing=mixing) + """
 create_atoms 1 single {x1} 0 0 units box
 create_atoms 1 single {x2} 0 0 units box
 set atom 1 diameter {d1} density {rho}
 set atom 2 diameter {d2} density {rho}
 velocity all set 0 0 0 units box
-set atom 1 vx {v1}
-set atom 2 vx {v2}
+set atom 1 vx {v1} vy {w1}
+set atom 2 vx {v2} vy {w2}
 fix integr all nve/sphere
-variable dist equal x[2]-x[1]
+variable dist equal sqrt((x[2]-x[1])^2+(y[2]-y[1])^2)
+variable dy equal y[2]-y[1]
 variable u1 equal vx[1]
 variable u2 equal vx[2]
+variable t1 equal vy[1]
+variable t2 equal vy[2]
 variable tt equal time
-fix out all print 1 "${{tt}} ${{dist}} ${{u1}} ${{u2}}" file coll.txt screen no
+fix out all print 1 "${{tt}} ${{dist}} ${{u1}} ${{u2}} ${{t1}} ${{t2}} ${{dy}}" file coll.txt screen no
 run {n}
 """.format(x1=-(r1 + gap / 2), x2=r2 + gap / 2, d1=2 * r1, d2=2 * r2, rho=RHO,
-           v1=v * m2 / (m1 + m2), v2=-v * m1 / (m1 + m2), n=int(3.0 * tc / dt))
+           v1=v * m2 / (m1 + m2), v2=-v * m1 / (m1 + m2), w1=vt * m2 / (m1 + m2), w2=-vt * m1 / (m1 + m2),
+           n=int(3.0 * tc / dt))
     wd, out = H.run(script, nprocs=nprocs)
     rows = H.read_table(os.path.join(wd, "coll.txt"))
     cr, dmax = measure(rows, r1 + r2)
-    vrel0 = rows[0][3] - rows[0][2]
-    vrel1 = rows[-1][3] - rows[-1][2]
-    return dict(tc=cr[1] - cr[0] if len(cr) >= 2 else float("nan"), e=-vrel1 / vrel0, dmax=dmax,
+
+    def vnormal(r):  # relative velocity along the line of centres (x, y plane)
+        dx = r[1] ** 2 - r[6] ** 2
+        dx = math.sqrt(max(dx, 0.0))
+        return ((r[3] - r[2]) * dx + (r[5] - r[4]) * r[6]) / r[1]
+    vrel0, vrel1 = vnormal(rows[0]), vnormal(rows[-1])
+    # tangential impulse on body 2 against the normal one (Coulomb: at most mu)
+    jt = abs(m2 * (rows[-1][5] - rows[0][5]))
+    jn = abs(m2 * (rows[-1][3] - rows[0][3]))
+    return dict(tc=cr[1] - cr[0] if len(cr) >= 2 else float("nan"), e=-vrel1 / vrel0, dmax=dmax, jt=jt, jn=jn,
+                mu_mix=mixed(law, l1, l2, e)[3],
                 tc_pred=tc, e_pred=e_mix, dmax_pred=H.delta_max(kn, meff, e_mix, v), ncross=len(cr),
                 out=out)
+
+
+def params_zeta(law, l1, l2, e=E):
+    """damping ratio of a mixed contact whose damping is the mean of the two same-factor ones
+    (pairs of regular masses), written out independently of the plugin"""
+    def gamma(l):
+        kn, _, el, _ = H.scaled(law, l, KN, KT, e, MU)
+        return 2 * H.zeta(el) * math.sqrt(0.5 * mass(l) * kn)
+    m1, m2 = mass(l1), mass(l2)
+    meff = m1 * m2 / (m1 + m2)
+    kn = mixed(law, l1, l2, e)[0]
+    return 0.5 * (gamma(l1) + gamma(l2)) / (2 * math.sqrt(meff * kn))
+
+
+def params_restitution(law, l1, l2, e=E):
+    z = params_zeta(law, l1, l2, e)
+    return math.exp(-math.pi * z / math.sqrt(1 - z * z))
 
 
 def mixed(law, l1, l2, e=E):
@@ -132,6 +164,35 @@ class HeadOn(unittest.TestCase):
                     self.assertAlmostEqual(r["e"], r["e_pred"], delta=0.005 * r["e_pred"])
                     self.assertAlmostEqual(r["tc"], r["tc_pred"], delta=0.005 * r["tc_pred"])
                     self.assertAlmostEqual(r["dmax"], r["dmax_pred"], delta=0.01 * r["dmax_pred"])
+
+    def test_mixed_factor_params_mixing_and_coarse_step(self):
+        # the paper's mixing (mean of the dampings) and the restitution mixing, every law, at
+        # dt = t_c / 50 of that pair: restitution and collision time against the analytical ones
+        for mixing in ("params", "restitution"):
+            for law in LAWS:
+                for l1, l2 in [(1.0, 2.0), (1.0, 4.0)]:
+                    if mixing == "params" and params_zeta(law, l1, l2) >= 1.0:
+                        # the mean of the dampings overdamps this pair (SDS 1 / 4): no bounce
+                        continue
+                    with self.subTest(mixing=mixing, law=law, l1=l1, l2=l2):
+                        r = two_body(law, l1, l2, mixing=mixing, steps_per_tc=50.0)
+                        self.assertEqual(r["ncross"], 2)
+                        self.assertAlmostEqual(r["e"], r["e_pred"], delta=0.02 * r["e_pred"])
+                        self.assertAlmostEqual(r["tc"], r["tc_pred"], delta=0.03 * r["tc_pred"])
+        # the two rules differ where the masses differ: more damping with params under l2
+        self.assertLess(params_restitution("l2", 1.0, 4.0), 0.95 * E)
+
+    def test_oblique_mixed_factors(self):
+        # an oblique impact at mixed factors, every law: the normal restitution and duration
+        # are the head-on ones, and the tangential impulse obeys Coulomb (at most mu_mix J_n)
+        for law in LAWS:
+            for l1, l2 in [(1.0, 2.0), (2.0 ** (1.0 / 3.0), 4.0)]:
+                with self.subTest(law=law, l1=l1, l2=l2):
+                    r = two_body(law, l1, l2, vt=0.25, steps_per_tc=50.0)
+                    self.assertAlmostEqual(r["e"], r["e_pred"], delta=0.02 * r["e_pred"])
+                    self.assertAlmostEqual(r["tc"], r["tc_pred"], delta=0.03 * r["tc_pred"])
+                    self.assertGreater(r["jt"], 0.0)
+                    self.assertLessEqual(r["jt"], r["mu_mix"] * r["jn"] * (1 + 1e-6))
 
     def test_scaling_off_is_plain_linear_spring_dashpot(self):
         r = two_body("off", 1.0, 1.0)

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """Rectangular-hopper validation ladder (Brandt et al. 2024, sections 4.1 and 5.1), reduced size.
 
-  validation/rectangular_hopper/run_ladder.py [--tend 0.3] [--np 1] [--only NAME ...] [--plot-only]
+  validation/rectangular_hopper/run_ladder.py [--tend 0.3] [--np 1] [--only NAME ...] [--seeds N] [--plot-only]
 
-Runs no CG, CG l=2, CG l=4 and MCG 4/2/1 (zones at the paper's 0.02 / 0.01 m) with the
-paper's growth threshold (1.5 %) and with 0.1 %, then the zone-placement study (MCG 4/2/1,
-threshold 0.1 %, the zones moved toward the slot and away from it), one after the other with
-the same binary, rank count and machine, and writes results.csv and the figures (see
-validation/hopper_ladder.py) here.
+Runs no CG, CG l=2, CG l=4 and MCG 4/2/1 (zones at the paper's 0.02 / 0.01 m): with the relax
+growth rule at the paper's growth threshold (1.5 %) and at 0.1 %, with the paper's threshold
+rule at 1.5 %, with the relax rule at 1.5 % and a growth rate of 0.1 %, and at 0.03 %; then
+the zone-placement study (MCG 4/2/1, threshold 0.1 %, the zones moved toward the slot and
+away from it), one after the other with the same binary, rank count and machine, and writes
+results.csv and the figures (see validation/hopper_ladder.py) here. No CG and the two relax
+variants at the zones of the paper run with three seeds of the filling (runs/<name>_s<k>;
+seed runs already finished are kept; --seeds N: only the first N), the two other 1.5 %
+variants with the first seed.
 """
 import os
 import sys
@@ -17,23 +21,31 @@ sys.path.insert(0, os.path.dirname(HERE))
 import hopper_ladder as L  # noqa: E402
 
 S = 0.01  # slot width [m]: zone distances are given in slot widths
+SEEDS = [32452867, 15485941, 86028157]  # of the filling (insert/pack); the first is the input's default
 
 
-def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None):
+def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **var):
+    """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate)"""
     v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
-                  dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr), 1.0, 4.0, paper_delta=paper,
-                  paper_tnorm=None, zone_dist=z2 / S if thr == "0.001" else None, main=main)
+                  dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr, **var), 1.0, 4.0, paper_delta=paper,
+                  paper_tnorm=None, zone_dist=z2 / S if thr == "0.001" else None, main=main, seeds=seeds)
     v.group = "MCG 4/2/1, threshold 0.1 %"
     return v
 
 
 VARIANTS = [
-    L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0),
+    L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0, seeds=SEEDS),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
-    # the paper's growth threshold (1.5 % of the diameter) and ours (0.1 %): see validation/README.md
-    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 thr 1.5%", paper=-0.018),
-    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 thr 0.1%", paper=-0.018),
+    # the paper's growth threshold (1.5 % of the diameter) and ours (0.1 %), relax rule: see validation/README.md
+    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 relax thr 1.5%", paper=-0.018,
+        seeds=SEEDS, grule="relax"),
+    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 relax thr 0.1%", paper=-0.018, seeds=SEEDS, grule="relax"),
+    # the paper's threshold rule at its threshold; the relax rule at 1.5 % growing at 0.1 % per collision time
+    mcg("mcg421_thr15_threshold", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 paper rule thr 1.5%",
+        paper=-0.018, seeds=SEEDS[:1], grule="threshold"),
+    mcg("mcg421_thr15_rate001", 0.02, 0.01, False, thr="0.015", label="MCG 4/2/1 relax thr 1.5% rate 0.1%",
+        seeds=SEEDS[:1], grule="relax", grate="0.001"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
     # zone-placement study (threshold 0.1 %)
     mcg("mcg421_z15", 0.03, 0.015, False),
