@@ -92,7 +92,7 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
     // radius keeps I omega, so the grain is born (r_reg / r_a)^2 faster
     const double r_reg = 0.5 * l * factor_->primary_diameter(atom->type[a]);
     const double ra = atom->radius[a];
-    const double w_scale = 1.0 / (2.0 * std::cbrt(2.0)) * (r_reg / ra) * (r_reg / ra);
+    const double w_scale = 1.0 / (2.0 * std::cbrt(2.0)) * (factor_->keeps_spin() ? (r_reg / ra) * (r_reg / ra) : 1.0);
     double v[3], w[3];
     for (int d = 0; d < 3; ++d) {
       v[d] = (ma * atom->v[a][d] + mb * atom->v[b][d]) / m;

@@ -130,6 +130,14 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
         error->fix_error(FLERR, this, msg);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_spin") == 0) {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "keep") && strcmp(arg[iarg + 1], "omega"))) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "keyword 'growth_spin' expects 'keep' or 'omega', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
+        error->fix_error(FLERR, this, msg);
+      }
+      gs.keep_spin = strcmp(arg[iarg + 1], "keep") == 0;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "growth_rate") == 0) {
       if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_rate' needs a value");
       gs.rate = force->numeric(FLERR, arg[iarg + 1]);
@@ -157,7 +165,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_spin, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
@@ -266,6 +274,8 @@ void FixMcgFactor::count_operations(const char *what, bigint n)
    growth (mcg_growth.cpp): after each neighbour build, the local shrunk entities and their
    neighbours; at the end of each step one growth step, then the ghosts get the new radii
 ------------------------------------------------------------------------- */
+
+bool FixMcgFactor::keeps_spin() const { return growth_unit_ && growth_unit_->settings().keep_spin; }
 
 void FixMcgFactor::setup_pre_force(int) { growth_unit_->collect(); }
 

@@ -1,7 +1,7 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
    fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_rule relax|threshold]
-                         [growth_rate f] [growth_steps N] [growth_reneighbor N] [lost warn|error]
+                         [growth_rate f] [growth_spin keep|omega] [growth_steps N] [growth_reneighbor N] [lost warn|error]
                          [max_levels M]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
@@ -71,6 +71,8 @@ class FixMcgFactor : public Fix {
   double snap(double l) const;
 
   bool growth_enabled() const { return growth_ > 0.0; }
+  // growth keeps I omega (growth_spin keep): entities are born spinning faster by (r_reg / r)^2
+  bool keeps_spin() const;
   // CG-aware pair contact models register at their init (walls do not count); the pair
   // model's coefficient table serves the growth unit (stiffness of a contact)
   void register_cg_model(bool is_wall, LIGGGHTS_MCG::ContactTable *table)

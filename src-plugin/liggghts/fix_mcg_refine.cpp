@@ -3,6 +3,7 @@
 #include "fix_mcg_refine.h"
 
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "atom.h"
@@ -15,12 +16,22 @@
 
 using namespace LAMMPS_NS;
 
-FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg)
+FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false)
 {
-  if (iarg_ < narg) {
-    char msg[200];
-    snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every)", arg[iarg_]);
-    error->fix_error(FLERR, this, msg);
+  char msg[200];
+  int iarg = iarg_;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "pattern") == 0) {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "paper") && strcmp(arg[iarg + 1], "touching"))) {
+        snprintf(msg, sizeof msg, "keyword 'pattern' expects 'paper' or 'touching', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
+        error->fix_error(FLERR, this, msg);
+      }
+      touching_ = strcmp(arg[iarg + 1], "touching") == 0;
+      iarg += 2;
+    } else {
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern)", arg[iarg]);
+      error->fix_error(FLERR, this, msg);
+    }
   }
 }
 
@@ -41,7 +52,7 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
 
   for (int p : parents) {
     const double l = factor_->factor()[p];
-    const mcg::RefinePattern pat = mcg::refine_pattern(l, target_);
+    const mcg::RefinePattern pat = touching_ ? mcg::refine_pattern_touching(l, target_) : mcg::refine_pattern(l, target_);
     if (pat.k <= 0) continue;  // unreachable targets are refused in check_levels()
     // copies: the atom arrays may be reallocated by create_atom
     const double R = atom->radius[p], m = atom->rmass[p];
@@ -51,7 +62,7 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
     const double rs = std::min(pat.start_radius * R, r_reg);
     // the paper's spin rule (omega l_parent / l_child) holds at the child's regular size;
     // growth keeps I omega, so a child is born spinning (r_reg / rs)^2 faster
-    const double s = l / pat.child_factor * (r_reg / rs) * (r_reg / rs);
+    const double s = l / pat.child_factor * (factor_->keeps_spin() ? (r_reg / rs) * (r_reg / rs) : 1.0);
     const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
     double m_left = m;
     for (int c = 0; c < pat.k; ++c) {

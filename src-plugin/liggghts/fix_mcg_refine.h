@@ -1,12 +1,14 @@
 /* liggghts-mcg: refinement zone.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID group mcg/refine region R target l every N
+   fix ID group mcg/refine region R target l every N [pattern paper|touching]
 
-   Every N steps, each entity of the group inside region R with a factor above l is replaced
-   by 8 entities of half its factor in the cubic pattern inside its sphere (or, for the
-   cbrt(2) intermediates, by 2 or 4 of the target factor), with its velocity and
-   w_child = w (l_parent / l_child), shrunk to fit and then grown by fix mcg/factor.
-   Repeats in later checks until the target is reached; never finer than the target. */
+   Every N steps, each full-size entity of the group inside region R with a factor above l is
+   replaced by 8 entities of half its factor in the paper's sibling-free cubic pattern (or,
+   for the cbrt(2) intermediates, by 2 or 4 of the target factor; physics/refine_pattern.h),
+   with its velocity and w_child = w (l_parent / l_child) at the regular size, born shrunk
+   inside its sphere and grown by fix mcg/factor. Repeats in later checks until the target is
+   reached; never finer than the target. 'pattern touching' keeps the earlier pattern whose
+   children touch each other (for comparison only). */
 #ifdef FIX_CLASS
 
 FixStyle(mcg/refine,FixMcgRefine)
@@ -29,6 +31,9 @@ class FixMcgRefine : public FixMcgZone {
   bool wants(int i) const;
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "refinement"; }
+
+ private:
+  bool touching_;  // the earlier, touching pattern (comparison runs)
 };
 
 }  // namespace LAMMPS_NS

@@ -128,6 +128,7 @@ bool Growth::step(bool *reneighbor)
   const double half_skin = 0.5 * neighbor->skin;
   const double dt = update->dt;
   const bool relax = s_.rule == mcg::GrowthRule::Relax;
+  const bool free_only = s_.rule == mcg::GrowthRule::Free;
   double ratio = 0.0, work = 0.0;
   std::vector<double> dist;
   for (size_t k = 0; k < grow_.size(); ++k) {
@@ -141,7 +142,7 @@ bool Growth::step(bool *reneighbor)
       const double tc = kii > 0.0 ? M_PI * std::sqrt(0.5 * rmass[i] / kii) : 0.0;
       rate_step = mcg::relax_rate(s_.rate, r_reg, dt, tc);
     }
-    mcg::GrowthLimit g(r, r_reg, s_.threshold, rate_step);
+    mcg::GrowthLimit g(r, r_reg, free_only ? 0.0 : s_.threshold, free_only ? 0.0 : rate_step);
     const std::vector<int> &nb = nb_[k];
     dist.resize(nb.size());
     for (size_t q = 0; q < nb.size(); ++q) {
@@ -180,8 +181,10 @@ bool Growth::step(bool *reneighbor)
       }
       for (double hh : hw) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
-      const double s = mcg::spin_scale(r, r_new);
-      for (int d = 0; d < 3; ++d) omega[i][d] *= s;
+      if (s_.keep_spin) {
+        const double s = mcg::spin_scale(r, r_new);
+        for (int d = 0; d < 3; ++d) omega[i][d] *= s;
+      }
       radius[i] = r_new;
     }
     // the skin left limited this jump: re-neighbour so that growth can go on

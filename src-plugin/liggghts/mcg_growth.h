@@ -34,6 +34,7 @@ class Growth : protected Pointers {
     double rate = -1.0;      // relax: fraction of the regular diameter per collision time (< 0: threshold)
     int steps = 1;           // at most r_reg / steps per step
     int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth
+    bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
   };
 
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);

@@ -16,6 +16,9 @@
  *    allow_reg / t_c, slowly enough for the bed to relax, instead of with the full threshold
  *    force.
  *
+ *  free (a control): grows only into free space, never into an overlap: no work at all; an
+ *    entity without room stays shrunk until its neighbours move away.
+ *
  * A neighbour that grows in the same step gets half of the remaining allowance of the pair,
  * so the two jumps together respect the cap. The jump is also capped by a budget (the
  * neighbour-list skin left), and it never shrinks.
@@ -29,17 +32,21 @@
 
 namespace mcg {
 
-enum class GrowthRule { Threshold = 0, Relax };
+enum class GrowthRule { Threshold = 0, Relax, Free };
 
 inline bool parse_growth_rule(const char *name, GrowthRule &r)
 {
   if (!name) return false;
   if (!std::strcmp(name, "threshold")) { r = GrowthRule::Threshold; return true; }
   if (!std::strcmp(name, "relax")) { r = GrowthRule::Relax; return true; }
+  if (!std::strcmp(name, "free")) { r = GrowthRule::Free; return true; }
   return false;
 }
 
-inline const char *growth_rule_name(GrowthRule r) { return r == GrowthRule::Relax ? "relax" : "threshold"; }
+inline const char *growth_rule_name(GrowthRule r)
+{
+  return r == GrowthRule::Relax ? "relax" : r == GrowthRule::Free ? "free" : "threshold";
+}
 
 /* radius growth per step of the relax rule for an entity in contact: fraction `rate` of its
    regular diameter per collision time t_c (of a same-level contact of regular mass) */

@@ -90,6 +90,31 @@ inline RefinePattern refine_pattern(double l, double target)
   return p;
 }
 
+/* the earlier pattern, kept for comparison runs only: children touching each other at the
+   start inside the parent's current sphere (8 at +-R/(1 + sqrt 3) with that start radius;
+   2 on an axis with R/2; 4 on a tetrahedron with R/(1 + sqrt(3/2))). At full size siblings
+   overlap, and growth has to push them apart. Units: the parent's radius. */
+inline RefinePattern refine_pattern_touching(double l, double target)
+{
+  RefinePattern p = refine_pattern(l, target);
+  if (p.k == 8) {
+    const double a = 1.0 / (1.0 + std::sqrt(3.0));
+    p.start_radius = a;
+    for (auto &q : p.pos)
+      for (double &c : q) c = c > 0 ? a : -a;
+  } else if (p.k == 4) {
+    const double rs = 1.0 / (1.0 + std::sqrt(1.5));
+    const double c = (1.0 - rs) / std::sqrt(3.0);
+    p.start_radius = rs;
+    for (auto &q : p.pos)
+      for (double &v : q) v = v > 0 ? c : -c;
+  } else if (p.k == 2) {
+    p.start_radius = 0.5;
+    p.pos = {{{0.5, 0.0, 0.0}}, {{-0.5, 0.0, 0.0}}};
+  }
+  return p;
+}
+
 /* factor of the grain made by bundling two entities of factor l: cbrt(2 l^3) */
 inline double bundled_factor(double l) { return std::cbrt(2.0 * l * l * l); }
 
