@@ -4,6 +4,8 @@
   scripts/bench/bench.py build   Debian's /usr/bin/liggghts vs the project's build (stock input)
   scripts/bench/bench.py model   stock hooke/stiffness+history+cdt vs hooke/cg (l = 1), project build
   scripts/bench/bench.py mcg     hooke/cg vs hooke/cg + MCG growth + empty refinement/coarsening zones
+  scripts/bench/bench.py growth  a settled bed refined from factor 2 toward 1 while timed: growth rule
+                                 threshold vs relax, with the share of the run spent in growth
   options: --reps N (default 3, interleaved), --nsteps N, --lx L, --np N
 
 Prints the 'Loop time' of the timed run of every repetition, the medians and their ratio.
@@ -20,12 +22,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
-def loop_time(binary, model, args):
+def loop_time(binary, model, args, extra=()):
     wd = tempfile.mkdtemp(prefix="mcgbench-")
-    for f in ("in.bench", "in.model.stock", "in.model.cg", "in.model.mcgempty"):
+    for f in ("in.bench", "in.model.stock", "in.model.cg", "in.model.mcgempty", "in.model.growth"):
         os.symlink(os.path.join(HERE, f), os.path.join(wd, f))
     cmd = [binary, "-in", "in.bench", "-echo", "none", "-var", "model", model,
-           "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)]
+           "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)] + list(extra)
     if args.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
     out = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout.decode()
@@ -33,14 +35,30 @@ def loop_time(binary, model, args):
     if len(times) < 2:
         sys.exit("benchmark run failed (%s %s):\n%s" % (binary, model, out[-3000:]))
     t, steps, atoms = times[-1]
+    share = re.findall(r"in growth \(([0-9.]+)% of the run\)", out)
+    if share:
+        print("  growth: %s%% of the timed run" % share[-1])
     if "unoptimized" in out.lower():
         print("  WARNING: %s reports an unoptimized contact-model path" % binary)
     return float(t), int(steps), int(atoms)
 
 
+def machine():
+    """CPU model and core count of this machine, for the record"""
+    model = "unknown CPU"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return "%s, %d cores" % (model, os.cpu_count() or 0)
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["build", "model", "mcg"])
+    ap.add_argument("what", choices=["build", "model", "mcg", "growth"])
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--nsteps", type=int, default=4000)
     ap.add_argument("--lx", type=float, default=0.03)
@@ -51,12 +69,17 @@ def main():
         cases = [("debian /usr/bin/liggghts", "/usr/bin/liggghts", "stock"), ("project build", args.bin, "stock")]
     elif args.what == "model":
         cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg l=1", args.bin, "cg")]
-    else:
+    elif args.what == "mcg":
         cases = [("hooke/cg l=1", args.bin, "cg"), ("hooke/cg + idle MCG", args.bin, "mcgempty")]
+    else:
+        cases = [("growth rule threshold", args.bin, "growth", ("-var", "grule", "threshold")),
+                 ("growth rule relax", args.bin, "growth", ("-var", "grule", "relax"))]
+    print("machine: %s" % machine(), flush=True)
     res = {c[0]: [] for c in cases}
     for r in range(args.reps):
-        for label, binary, model in cases:
-            t, steps, atoms = loop_time(binary, model, args)
+        for case in cases:
+            label, binary, model = case[:3]
+            t, steps, atoms = loop_time(binary, model, args, case[3] if len(case) > 3 else ())
             res[label].append(t)
             print("rep %d  %-26s %8.3f s  (%d steps, %d atoms, %.3g particle-steps/s)"
                   % (r + 1, label, t, steps, atoms, steps * atoms / t), flush=True)

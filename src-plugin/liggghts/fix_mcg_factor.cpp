@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "force.h"
@@ -48,7 +49,8 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   nmax_level_(0),
   growth_(0.0),
   growth_unit_(NULL),
-    lost_error_(false),
+    lost_error_(true),
+  expected_(-1),
   n_cg_models_(0),
   pair_table_(NULL),
   nrefine_(0),
@@ -234,7 +236,7 @@ double *FixMcgFactor::factor() const { return fix_factor_->vector_atom; }
 
 int FixMcgFactor::setmask()
 {
-  int mask = PRE_NEIGHBOR;
+  int mask = PRE_NEIGHBOR | PRE_EXCHANGE;
   if (growth_ > 0.0) mask |= PRE_FORCE | END_OF_STEP;
   return mask;
 }
@@ -315,6 +317,83 @@ void FixMcgFactor::setup(int)
   t_run_start_ = MPI_Wtime();
 }
 
+/* ----------------------------------------------------------------------
+   lost entities. LIGGGHTS' exchange resets atom->natoms to the atoms it kept, and its thermo
+   check ignores losses by default, so this fix keeps its own count: the atoms at the run's
+   setup, plus those inserted since (atoms without a factor yet), plus what the MCG zones
+   created less what they removed, less what outlets deleted (fix massflow/mesh delete_atoms
+   yes). Fewer atoms than that were lost. Before each exchange the atoms outside a fixed ('f')
+   boundary are noted, so that the report names them.
+------------------------------------------------------------------------- */
+
+void FixMcgFactor::pre_exchange()
+{
+  leaving_.clear();
+  const int nlocal = atom->nlocal;
+  double **const x = atom->x;
+  const double *const l = fix_factor_->vector_atom;
+  for (int d = 0; d < 3; ++d) {
+    if (domain->periodicity[d]) continue;
+    const bool lo = domain->boundary[d][0] == 1, hi = domain->boundary[d][1] == 1;
+    if (!lo && !hi) continue;
+    for (int i = 0; i < nlocal; ++i)
+      if ((lo && x[i][d] < domain->boxlo[d]) || (hi && x[i][d] >= domain->boxhi[d])) {
+        if (leaving_.size() >= 5 * MAX_NAMED) break;
+        const double rec[5] = {(double)atom->tag[i], x[i][0], x[i][1], x[i][2], l[i]};
+        leaving_.insert(leaving_.end(), rec, rec + 5);
+      }
+  }
+}
+
+double FixMcgFactor::outlet_deletions() const
+{
+  double deleted = 0.0;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (strcmp(modify->fix[k]->style, "massflow/mesh") == 0 && modify->fix[k]->vector_flag)
+      deleted += modify->fix[k]->compute_vector(5);
+  return deleted;
+}
+
+void FixMcgFactor::check_lost(bool setup, bigint inserted, bigint present)
+{
+  const double deleted = outlet_deletions();
+  if (setup || expected_ < 0) {
+    expected_ = present;
+    deleted_by_outlets_ = deleted;
+    leaving_.clear();
+    return;
+  }
+  expected_ += inserted + created_ - (bigint)(deleted - deleted_by_outlets_ + 0.5);
+  created_ = 0;
+  deleted_by_outlets_ = deleted;
+  const bigint lost = expected_ - present;
+  expected_ = present;
+  if (lost <= 0) {
+    leaving_.clear();
+    return;
+  }
+  // the entities noted outside a fixed boundary before the exchange, from all ranks
+  std::vector<double> mine(leaving_);
+  mine.resize(5 * MAX_NAMED, -1.0);
+  std::vector<double> all((size_t)5 * MAX_NAMED * comm->nprocs);
+  MPI_Allgather(mine.data(), 5 * MAX_NAMED, MPI_DOUBLE, all.data(), 5 * MAX_NAMED, MPI_DOUBLE, world);
+  leaving_.clear();
+  char msg[1024];
+  int m = snprintf(msg, sizeof msg, "Fix mcg/factor: %ld entit%s lost (left the domain through a fixed boundary, or "
+                   "deleted by a fix other than massflow/mesh) by step %ld", (long)lost, lost == 1 ? "y" : "ies",
+                   (long)update->ntimestep);
+  int named = 0;
+  for (size_t k = 0; k + 4 < all.size() && named < MAX_NAMED; k += 5) {
+    if (all[k] < 0.0) continue;
+    m += snprintf(msg + m, sizeof msg - m, "%s id %ld at (%g, %g, %g), factor %g", named ? ";" : ":", (long)all[k],
+                  all[k + 1], all[k + 2], all[k + 3], all[k + 4]);
+    if (m >= (int)sizeof msg) break;
+    ++named;
+  }
+  if (lost_error_) error->all(FLERR, msg);
+  if (comm->me == 0) error->warning(FLERR, msg);
+}
+
 void FixMcgFactor::post_run()
 {
   if (growth_ <= 0.0) return;
@@ -374,26 +453,7 @@ void FixMcgFactor::refresh(bool setup)
 
   int flags[3] = {nassigned, (int)unknown.size(), nlocal}, all[3];
   MPI_Allreduce(flags, all, 3, MPI_INT, MPI_SUM, world);
-  // LIGGGHTS' own lost-atom check counts every decrease as a loss, which coarsening is not;
-  // atom->natoms is kept exact by the MCG fixes, so fewer atoms than that were lost
-  // outlets that delete atoms (fix massflow/mesh delete_atoms yes) report them themselves but
-  // leave atom->natoms alone: account for them first
-  double deleted = 0.0;
-  for (int k = 0; k < modify->nfix; ++k)
-    if (strcmp(modify->fix[k]->style, "massflow/mesh") == 0 && modify->fix[k]->vector_flag)
-      deleted += modify->fix[k]->compute_vector(5);
-  if (deleted > deleted_by_outlets_) {
-    atom->natoms -= (bigint)(deleted - deleted_by_outlets_ + 0.5);
-    deleted_by_outlets_ = deleted;
-  }
-  if ((bigint)all[2] < atom->natoms) {
-    char msg[300];
-    snprintf(msg, sizeof msg, "Fix mcg/factor: %ld entities lost (left the domain) by step %ld",
-             (long)(atom->natoms - all[2]), (long)update->ntimestep);
-    if (lost_error_) error->all(FLERR, msg);
-    if (comm->me == 0) error->warning(FLERR, msg);
-    atom->natoms = all[2];
-  }
+  check_lost(setup, all[0], all[2]);
   if (all[1] > 0) add_levels(unknown);
   if (all[0] > 0 || all[1] > 0) {
     // snap local atoms to the level values

@@ -45,6 +45,7 @@ class FixMcgFactor : public Fix {
   void setup_pre_force(int);
   void pre_force(int);
   void end_of_step();
+  void pre_exchange();
   void post_run();
   int pack_comm(int, int *, double *, int, int *);
   void unpack_comm(int, int, double *);
@@ -87,6 +88,8 @@ class FixMcgFactor : public Fix {
   void set_tag_floor(int t) { tag_floor_ = t; }
   // zone fixes report what they did (global counts)
   void count_operations(const char *what, bigint n);
+  // the MCG fixes report the net change of the atom count they made (global, collective)
+  void count_entities(bigint net) { created_ += net; }
 
   // a contact model with 'scaling off' accepts factor 1 only: checked whenever levels appear
   void require_unit_factor(const char *caller) { unit_only_caller_ = caller; }
@@ -101,11 +104,17 @@ class FixMcgFactor : public Fix {
   void refresh_min_mass();
   void tally();
   void error_all_from_any(bool mine, const char *msg);
+  void check_lost(bool setup, bigint inserted, bigint present);
+  double outlet_deletions() const;
 
   // growth (only with the 'growth' keyword)
   double growth_;                   // overlap threshold, fraction of the current diameter
   LIGGGHTS_MCG::Growth *growth_unit_;
   bool lost_error_;                 // entities lost: error (else warning)
+  bigint expected_;                 // atoms there should be (own count, see check_lost)
+  bigint created_ = 0;              // net atoms made by the MCG fixes since the last check
+  static const int MAX_NAMED = 5;   // lost entities named in the report
+  std::vector<double> leaving_;     // tag, x, y, z, factor of atoms outside a fixed boundary
   int n_cg_models_;
   LIGGGHTS_MCG::ContactTable *pair_table_;
   bigint nrefine_, ncoarsen_;

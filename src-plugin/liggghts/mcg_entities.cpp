@@ -135,6 +135,7 @@ bigint Entities::finish()
   doomed_.clear();
   ncreated_ = 0;
   atom->natoms += all[0] - all[1];
+  factor_->count_entities(all[0] - all[1]);
   if (atom->map_style) {
     atom->nghost = 0;
     atom->map_init();

@@ -280,3 +280,57 @@ print "MCG state $(count(all)) $(f_cg[2])"
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
+
+
+class Lost(unittest.TestCase):
+    """An entity that leaves a closed box (boundary f f f) is reported: the run stops naming it
+    (lost error, the default) or warns and goes on (lost warn), with or without MCG growth, for
+    both atom maps."""
+
+    def scene(self, lost, amap, growth):
+        g = " growth 0.001" if growth else ""
+        kw = " lost %s" % lost if lost else ""
+        return """atom_style granular
+atom_modify map {amap}
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region domain block 0 0.02 0 0.02 0 0.02 units box
+create_box 1 domain
+neighbor 0.0003 bin
+neigh_modify delay 0
+fix m1 all property/global kn peratomtypepair 1 1000
+fix m2 all property/global kt peratomtypepair 1 1000
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.9
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix cg all mcg/factor dp 0.001{g}{kw}
+pair_style gran model hooke/cg tangential history/cg scaling l2
+pair_coeff * *
+timestep 2e-6
+fix integr all nve/sphere
+create_atoms 1 single 0.01 0.01 0.01 units box
+create_atoms 1 single 0.005 0.005 0.005 units box
+set atom * diameter 0.002 density 2500
+set atom 1 vx 5
+run 3000
+print "MCG after $(count(all))"
+""".format(amap=amap, g=g, kw=kw)
+
+    def test_error_names_the_entity(self):
+        for amap in ("array", "hash"):
+            for growth in (False, True):
+                for lost in (None, "error"):
+                    with self.subTest(map=amap, growth=growth, lost=lost):
+                        wd, out = H.run(self.scene(lost, amap, growth), expect_fail=True)
+                        line = [l for l in out.splitlines() if "entity lost" in l]
+                        self.assertTrue(line, out[-2000:])
+                        self.assertIn("id 1 at (0.02", line[0])
+                        self.assertIn("factor 2", line[0])
+
+    def test_warn_goes_on(self):
+        for amap in ("array", "hash"):
+            with self.subTest(map=amap):
+                wd, out = H.run(self.scene("warn", amap, True))
+                self.assertIn("entity lost", out)
+                self.assertEqual(H.marked(out, "after")[0], 1)

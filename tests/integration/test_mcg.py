@@ -97,8 +97,9 @@ def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
 class RefineDenseBed(unittest.TestCase):
     """Hard case 1: refine every grain of a dense settled bed at once."""
 
-    def run_case(self, threshold, mesh=False):
-        s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh) + fill(0.002, 0.3, 0.001, 0.039, seed_k=0)
+    def run_case(self, threshold, mesh=False, rule=None):
+        s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh, rule=rule) + \
+            fill(0.002, 0.3, 0.001, 0.039, seed_k=0)
         s += """
 run 70000
 region core block 0 0.012 0 0.012 0.004 0.012 units box
@@ -111,23 +112,28 @@ region everything block INF INF INF INF INF INF units box
 fix ref all mcg/refine region everything target 1 every 100
 fix track all ave/time 10 1 10 v_etot c_dmax f_cg[6] f_cg[9] file track.txt
 run 80000
-""" + STATE.format(tag="after")
+""" + STATE.format(tag="after") + 'print "MCG work $(f_cg[10]) $(f_cg[9])"\n'
         wd, out = H.run(s, files={"floor.stl": floor_stl(0.012, 0.012)} if mesh else None)
         b, a = state(out, "before"), state(out, "after")
+        a["work"], a["ratio"] = H.marked(out, "work")
         phi = H.marked(out, "phi")[0]
         tr = series(os.path.join(wd, "track.txt"))
         return b, a, phi, tr
 
-    def check(self, threshold, mesh=False):
-        b, a, phi, tr = self.run_case(threshold, mesh)
+    def check(self, threshold, mesh=False, rule=None, waiting=0.0):
+        b, a, phi, tr = self.run_case(threshold, mesh, rule)
         self.assertGreaterEqual(phi, 0.58, "bed not dense enough for the hard case")
         # every grain refined into 8, nothing lost, mass and represented count exact
         self.assertEqual(a["n"], 8 * b["n"])
         self.assertEqual(a["nref"], b["n"])
         self.assertEqual(a["rep"], b["rep"])
         self.assertLessEqual(abs(a["mass"] - b["mass"]) / b["mass"], 1e-12)
-        # all children grew back to their regular size
-        self.assertEqual(a["shrunk"], 0)
+        # all children grew back to their regular size; with waiting > 0, at most that
+        # fraction waits, and only because its neighbours press it beyond the threshold
+        # (relax rule: no pushing beyond the cap)
+        self.assertLessEqual(a["shrunk"], waiting * a["n"])
+        if a["shrunk"] > 0:  # f_cg[9] at the last step of the run (the track)
+            self.assertGreater(tr[-1][4], threshold, "a grower waits without being pressed")
         e = [r[1] for r in tr]
         dmax = [r[2] for r in tr]
         w = work_bound(a["n"], DP, threshold)
@@ -136,13 +142,24 @@ run 80000
         self.assertLess(max(e), 0.1 * w, "KE peak %g vs work bound %g" % (max(e), w))
         self.assertLess(max(dmax) / DP, 10 * threshold + 0.01, "largest overlap %g" % max(dmax))
         self.assertLess(e[-1], 1e-2 * max(e), "bed did not settle again")
+        # the growth work reported is positive and within the rule's bound
+        self.assertGreater(a["work"], 0.0)
+        self.assertLess(a["work"], w)
         return b, a, max(e), w, max(dmax)
 
     def test_threshold_hopper(self):
-        self.check(0.015)
+        # the paper's rule and the relax rule at the hoppers' threshold: relax does less work
+        # on the bed and stirs it less
+        _, a_thr, e_thr, _, _ = self.check(0.015, rule="threshold")
+        _, a_rel, e_rel, _, _ = self.check(0.015, rule="relax")
+        self.assertLess(a_rel["work"], a_thr["work"])
+        self.assertLess(e_rel, e_thr)
 
     def test_threshold_wurster(self):
-        self.check(0.001)
+        self.check(0.001, rule="threshold")
+        # relax at 0.1 %: the settled, lidded bed presses some children beyond the cap; they
+        # wait (at most 0.1 % of them) instead of being forced
+        self.check(0.001, rule="relax", waiting=1e-3)
 
     def test_mesh_floor(self):
         self.check(0.015, mesh=True)

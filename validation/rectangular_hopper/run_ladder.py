@@ -28,7 +28,8 @@ def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **v
     """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate)"""
     v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
                   dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr, **var), 1.0, 4.0, paper_delta=paper,
-                  paper_tnorm=None, zone_dist=z2 / S if thr == "0.001" else None, main=main, seeds=seeds)
+                  paper_tnorm=None, main=main, seeds=seeds,
+                  zone_dist=z2 / S if thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule"} else None)
     v.group = "MCG 4/2/1, threshold 0.1 %"
     return v
 
@@ -46,7 +47,25 @@ VARIANTS = [
         paper=-0.018, seeds=SEEDS[:1], grule="threshold"),
     mcg("mcg421_thr15_rate001", 0.02, 0.01, False, thr="0.015", label="MCG 4/2/1 relax thr 1.5% rate 0.1%",
         seeds=SEEDS[:1], grule="relax", grate="0.001"),
+    mcg("mcg421_thr15_rate0003", 0.02, 0.01, False, thr="0.015", label="MCG 4/2/1 relax thr 1.5% rate 0.03%",
+        seeds=SEEDS[:1], grule="relax", grate="0.0003"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
+    # controls: growth that does no work (free); the bed refined to l = 1 while it settles and
+    # discharged with no zones (settleref)
+    mcg("mcg421_free", 0.02, 0.01, False, label="MCG 4/2/1 free growth (no work)", seeds=SEEDS[:1], grule="free"),
+    mcg("mcg421_settleref", 0.02, 0.01, False, label="refined while settling, no zones", seeds=SEEDS[:1],
+        settleref="1"),
+    # ablation at the paper's threshold 1.5 %: the earlier transitions (touching pattern, threshold
+    # rule, omega kept while growing) and each of the three changes alone; all three together
+    # is mcg421_thr15
+    mcg("abl_old", 0.02, 0.01, False, thr="0.015", label="earlier transitions", seeds=SEEDS[:1],
+        grule="threshold", gspin="omega", pattern="touching"),
+    mcg("abl_pattern", 0.02, 0.01, False, thr="0.015", label="sibling-free pattern only", seeds=SEEDS[:1],
+        grule="threshold", gspin="omega", pattern="paper"),
+    mcg("abl_rule", 0.02, 0.01, False, thr="0.015", label="relax rule only", seeds=SEEDS[:1],
+        grule="relax", gspin="omega", pattern="touching"),
+    mcg("abl_spin", 0.02, 0.01, False, thr="0.015", label="I omega kept only", seeds=SEEDS[:1],
+        grule="threshold", gspin="keep", pattern="touching"),
     # zone-placement study (threshold 0.1 %)
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
