@@ -111,3 +111,52 @@ TEST(Scaling, CoeffsGiveDampingOfActualPair)
     EXPECT_NEAR(c.ct * std::sqrt(m), gamma_from_restitution(P.kt, m, P.e), 1e-12);
   }
 }
+
+TEST(Scaling, ParamsMixingAveragesTheDampings)
+{
+  const double mp = 1.3e-6;
+  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric}) {
+    const double la = 1.0, lb = 2.0, ma = mp, mb = 8.0 * mp;
+    const ContactParams a = same_factor(P, la, s), b = same_factor(P, lb, s);
+    const ContactCoeffs c = mixed_coeffs(P, la, lb, s, Mixing::Params, ma, mb);
+    const double meff = ma * mb / (ma + mb);
+    const double ga = gamma_from_restitution(a.kn, 0.5 * ma, a.e), gb = gamma_from_restitution(b.kn, 0.5 * mb, b.e);
+    EXPECT_NEAR(c.cn * std::sqrt(meff), 0.5 * (ga + gb), 1e-12 * (ga + gb));
+    EXPECT_DOUBLE_EQ(c.kn, 0.5 * (a.kn + b.kn));
+    // unknown masses or equal factors: the restitution rule
+    const ContactCoeffs r = coeffs(mixed_factor(P, la, lb, s));
+    EXPECT_DOUBLE_EQ(mixed_coeffs(P, la, lb, s, Mixing::Params, 0.0, mb).cn, r.cn);
+    EXPECT_DOUBLE_EQ(mixed_coeffs(P, la, lb, s, Mixing::Restitution, ma, mb).cn, r.cn);
+    EXPECT_DOUBLE_EQ(mixed_coeffs(P, 2.0, 2.0, s, Mixing::Params, mb, mb).cn, coeffs(same_factor(P, 2.0, s)).cn);
+  }
+}
+
+TEST(Scaling, NoNaNUpToFactor32)
+{
+  // SDS: e_p^(l^1.5) underflows for large l; it is kept at E_MIN, and every coefficient is finite
+  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric})
+    for (double la = 1.0; la <= 32.0 + 1e-9; la *= std::cbrt(2.0))
+      for (double lb : {1.0, 4.0, 32.0}) {
+        for (Mixing mix : {Mixing::Restitution, Mixing::Params}) {
+          const double ma = 1e-6 * la * la * la, mb = 1e-6 * lb * lb * lb;
+          const ContactCoeffs c = mixed_coeffs(P, la, lb, s, mix, ma, mb);
+          EXPECT_TRUE(std::isfinite(c.kn) && std::isfinite(c.kt) && std::isfinite(c.mu) && std::isfinite(c.cn) &&
+                      std::isfinite(c.ct))
+              << scaling_name(s) << " " << la << " " << lb;
+          EXPECT_GE(c.cn, 0.0);
+        }
+        const ContactParams g = same_factor(P, la, s);
+        EXPECT_GE(g.e, E_MIN);
+        EXPECT_TRUE(std::isfinite(collision_time(g.kn, 1e-6, g.e)));
+      }
+  // 0.8^(32^1.5) is 1e-41: clamped
+  ContactParams p = P;
+  p.e = 0.8;
+  EXPECT_DOUBLE_EQ(same_factor(p, 32.0, Scaling::SDS).e, E_MIN);
+}
+
+TEST(Scaling, DashpotStability)
+{
+  EXPECT_DOUBLE_EQ(dashpot_stability(2.0, 1.0, 1.0), 2.0);
+  EXPECT_LT(dashpot_stability(gamma_from_restitution(1000.0, 6.5e-7, 0.9), 6.5e-7, 3.2e-6), 0.02);
+}
