@@ -71,7 +71,7 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
   std::vector<mcg::Candidate> cand;
   std::vector<int> index;
   for (int i = 0; i < nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || !wants(i) || !inside(atom->x[i]) || refined_here(i)) continue;
+    if (!(atom->mask[i] & groupbit) || !wants(i) || marked(i) || !inside(atom->x[i]) || refined_here(i)) continue;
     mcg::Candidate c;
     for (int d = 0; d < 3; ++d) c.x[d] = atom->x[i][d];
     const double l = factor_->factor()[i];

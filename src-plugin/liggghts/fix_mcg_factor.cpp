@@ -22,6 +22,7 @@
 #include "pair.h"
 
 #include "mcg_growth.h"
+#include "mcg_massflow.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -345,12 +346,13 @@ void FixMcgFactor::pre_exchange()
   }
 }
 
+/* atoms deleted by outlets so far (read without compute_vector(), which would restart the
+   outlet's rate window) */
 double FixMcgFactor::outlet_deletions() const
 {
   double deleted = 0.0;
-  for (int k = 0; k < modify->nfix; ++k)
-    if (strcmp(modify->fix[k]->style, "massflow/mesh") == 0 && modify->fix[k]->vector_flag)
-      deleted += modify->fix[k]->compute_vector(5);
+  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify))
+    if (LIGGGHTS_MCG::MassflowView::deletes(f)) deleted += LIGGGHTS_MCG::MassflowView::deleted(f);
   return deleted;
 }
 

@@ -48,7 +48,7 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
   std::vector<int> parents;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && wants(i) && inside(atom->x[i])) parents.push_back(i);
+    if ((atom->mask[i] & groupbit) && wants(i) && !marked(i) && inside(atom->x[i])) parents.push_back(i);
 
   for (int p : parents) {
     const double l = factor_->factor()[p];

@@ -15,6 +15,7 @@
 #include "fix_mcg_factor.h"
 #include "force.h"
 #include "mcg_entities.h"
+#include "mcg_massflow.h"
 #include "modify.h"
 #include "region.h"
 #include "update.h"
@@ -165,7 +166,9 @@ void FixMcgZone::pre_exchange()
   next_reneighbor = -1;
   const double t0 = MPI_Wtime();
   LIGGGHTS_MCG::Entities e(lmp, factor_);
+  collect_marked();
   const int nops = apply(e);
+  marked_.clear();
   e.finish();
   bigint mine = nops, all = 0;
   MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -173,6 +176,20 @@ void FixMcgZone::pre_exchange()
   ndone_run_ += all;
   factor_->count_operations(what(), all);
   t_zone_ += MPI_Wtime() - t0;
+}
+
+void FixMcgZone::collect_marked()
+{
+  marked_.clear();
+  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify)) {
+    if (!LIGGGHTS_MCG::MassflowView::deletes(f)) continue;
+    for (int tag : LIGGGHTS_MCG::MassflowView::marked(f)) {
+      const int i = atom->map(tag);
+      if (i < 0 || i >= atom->nlocal) continue;
+      if (marked_.empty()) marked_.assign(atom->nlocal, 0);
+      marked_[i] = 1;
+    }
+  }
 }
 
 double FixMcgZone::compute_scalar() { return (double)ndone_; }

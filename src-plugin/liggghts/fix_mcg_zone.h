@@ -12,6 +12,7 @@
 #define LMP_FIX_MCG_ZONE_H
 
 #include "fix.h"
+#include <vector>
 
 namespace LIGGGHTS_MCG {
 class Entities;
@@ -44,6 +45,11 @@ class FixMcgZone : public Fix {
   virtual const char *what() const = 0;  // "refinement" / "coarsening"
 
   void check_levels();  // every present factor can reach the target (error otherwise)
+  // local atoms an outlet (fix massflow/mesh delete_atoms yes) has marked for deletion at
+  // this exchange: never refined or bundled
+  void collect_marked();
+  bool marked(int i) const { return !marked_.empty() && marked_[i]; }
+  std::vector<char> marked_;
 
   class FixMcgFactor *factor_;
   class Region *region_;

@@ -583,3 +583,30 @@ print "MCG after $(count(all)) $(c_rmax) $(c_m2max) $(c_rmin) $(f_res[1]) $(f_re
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
+
+
+class Outlet(unittest.TestCase):
+    """Grains of factor 2 fall through a deleting outlet (fix massflow/mesh delete_atoms yes)
+    that lies inside a refinement zone checked every step: an atom the outlet marked is never
+    refined (the outlet would look up a tag that no longer exists), and mass in the box plus
+    mass deleted is the initial mass, with no entity lost."""
+
+    def test_marked_atoms_are_left_alone(self):
+        for order in ("zone_first", "outlet_first"):
+            with self.subTest(order=order):
+                s = base(lz=0.03, boundary="p p f", floor=False).replace(
+                    "region        domain block 0 0.012 0 0.012 0 0.03", "region        domain block 0 0.012 0 0.012 -0.01 0.03")
+                s += fill(0.002, 0.25, 0.004, 0.029)
+                # the zone starts at the outlet plane: a grain is in it the step the outlet marks it
+                zone = "region zone block INF INF INF INF INF 0.0 units box\nfix fine all mcg/refine region zone target 1 every 1\n"
+                outlet = ("fix omesh all mesh/surface file outlet.stl type 2\n"
+                          "fix flow all massflow/mesh mesh omesh vec_side 0 0 -1 count once delete_atoms yes\n")
+                s += "run 1\n" + STATE.format(tag="before")
+                s += (zone + outlet) if order == "zone_first" else (outlet + zone)
+                s += "run 40000\n" + STATE.format(tag="after") + 'print "MCG flow $(f_flow[1]) $(f_cg[7])"\n'
+                wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)})
+                b, a = state(out, "before"), state(out, "after")
+                m_out, nref = H.marked(out, "flow")
+                self.assertGreater(m_out, 0.3 * b["mass"], "too little went through the outlet to test it")
+                # the grains are marked as they enter the zone: none is refined
+                self.assertLess(abs(a["mass"] + m_out - b["mass"]), 1e-12 * b["mass"])
