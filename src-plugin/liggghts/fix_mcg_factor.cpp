@@ -568,16 +568,18 @@ void FixMcgFactor::grow_level(int n)
 }
 
 /* ----------------------------------------------------------------------
-   restart: refinement and coarsening counters (factors and radii travel with the atoms)
+   restart: refinement and coarsening counters, growth work, tag floor (factors and radii
+   travel with the atoms)
 ------------------------------------------------------------------------- */
 
 void FixMcgFactor::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double buf[4] = {3.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0};
-  int n = 4 * sizeof(double);
+  double buf[5] = {4.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
+                   (double)tag_floor_};
+  int n = 5 * sizeof(double);
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(buf, sizeof(double), 4, fp);
+  fwrite(buf, sizeof(double), 5, fp);
 }
 
 void FixMcgFactor::restart(char *buf)
@@ -588,6 +590,7 @@ void FixMcgFactor::restart(char *buf)
     ncoarsen_ = (bigint)d[2];
   }
   if ((int)d[0] >= 3 && growth_unit_) growth_unit_->set_work(d[3]);
+  if ((int)d[0] >= 4) tag_floor_ = (int)d[4];  // tags of removed entities are not given again
 }
 
 /* ----------------------------------------------------------------------

@@ -72,6 +72,7 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
   scalar_flag = 1;
   global_freq = 1;
   extscalar = 1;
+  restart_global = 1;  // the operation counter continues after read_restart
 }
 
 FixMcgZone::~FixMcgZone() { delete[] region_id_; }
@@ -193,6 +194,21 @@ void FixMcgZone::collect_marked()
 }
 
 double FixMcgZone::compute_scalar() { return (double)ndone_; }
+
+void FixMcgZone::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double buf[2] = {1.0, (double)ndone_};
+  int n = 2 * sizeof(double);
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(buf, sizeof(double), 2, fp);
+}
+
+void FixMcgZone::restart(char *buf)
+{
+  const double *d = (const double *)buf;
+  if ((int)d[0] >= 1) ndone_ = (bigint)d[1];
+}
 
 double FixMcgZone::max_rad(int type)
 {

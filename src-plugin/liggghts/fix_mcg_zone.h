@@ -31,6 +31,8 @@ class FixMcgZone : public Fix {
   void setup(int);
   void post_run();
   double compute_scalar();   // entities changed by this zone so far
+  void write_restart(FILE *);
+  void restart(char *);
   double max_rad(int type);  // largest radius this zone can create (neighbour set-up)
 
   double target() const { return target_; }

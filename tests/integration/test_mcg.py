@@ -398,6 +398,9 @@ run 15000
         self.assertIn("factors 1 / 4", [l for l in out.splitlines() if "exceeds" in l][0])
 
 
+COUNTERS = 'print "MCG {tag} $(f_fine) $(f_cg[10])"\n'
+
+
 class Restart(unittest.TestCase):
     def test_restart_keeps_shrunk_state_and_statistics(self):
         s = base(lz=0.03) + fill(0.002, 0.3, 0.001, 0.029)
@@ -406,7 +409,8 @@ run 30000
 region all2 block INF INF INF INF INF INF units box
 fix fine all mcg/refine region all2 target 1 every 100
 run 101
-""" + STATE.format(tag="before") + LEVELS.format(tag="levb") + "write_restart mid.restart\n"
+""" + STATE.format(tag="before") + LEVELS.format(tag="levb") + COUNTERS.format(tag="cb") + \
+            "write_restart mid.restart\n"
         wd, out = H.run(s)
         b = state(out, "before")
         self.assertGreater(b["shrunk"], 0, "nothing shrunk at the restart point")
@@ -415,9 +419,12 @@ run 101
                  "fix  grav all", "fix  grav all") + """
 region all2 block INF INF INF INF INF INF units box
 fix fine all mcg/refine region all2 target 1 every 100
-""" + STATE.format(tag="after") + LEVELS.format(tag="leva")
+""" + STATE.format(tag="after") + LEVELS.format(tag="leva") + COUNTERS.format(tag="ca")
         wd, out2 = H.run(s2, workdir=wd)
         a = state(out2, "after")
+        # the zone's counter and the growth work continue
+        self.assertEqual(H.marked(out2, "ca"), H.marked(out, "cb"))
+        self.assertGreater(H.marked(out, "cb")[1], 0.0)
         for k in ("n", "rep", "shrunk", "nref", "ncoa"):
             self.assertEqual(a[k], b[k], k)
         self.assertAlmostEqual(a["mass"], b["mass"], delta=1e-15)
