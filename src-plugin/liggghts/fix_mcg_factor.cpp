@@ -35,6 +35,9 @@ static bool is_number(const char *s)
 }
 
 static const double FACTOR_TOL = 1e-6;  // relative: D/d_p within this of 1 counts as 1
+// relax rule: 0.1 % of the diameter per collision time, chosen on the rectangular hopper
+// (validation/README.md): 1.5 % (the paper's threshold as a rate) stirred the bed (+30 %)
+static const double DEFAULT_GROWTH_RATE = 0.001;
 
 /* ---------------------------------------------------------------------- */
 
@@ -133,6 +136,15 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
         error->fix_error(FLERR, this, msg);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_every") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_every' needs a number of steps");
+      gs.every = force->inumeric(FLERR, arg[iarg + 1]);
+      if (gs.every < 1) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "'growth_every' must be >= 1, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      iarg += 2;
     } else if (strcmp(arg[iarg], "growth_spin") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "keep") && strcmp(arg[iarg + 1], "omega"))) {
         char msg[200];
@@ -168,14 +180,14 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_spin, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_every, growth_spin, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
   if (!have_dp) error->fix_error(FLERR, this, "keyword 'dp' (primary particle diameter per type) is required");
   if (growth_ > 0.0) {
     gs.threshold = growth_;
-    if (!have_rate) gs.rate = growth_;  // relax: the threshold overlap per collision time
+    if (!have_rate) gs.rate = DEFAULT_GROWTH_RATE;
     if (gs.rule == mcg::GrowthRule::Threshold) gs.rate = -1.0;
     growth_unit_ = new LIGGGHTS_MCG::Growth(lmp, this, gs);
   } else if (have_rate || gs.steps > 1) {

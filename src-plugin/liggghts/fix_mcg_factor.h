@@ -1,7 +1,7 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
    fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_rule relax|threshold]
-                         [growth_rate f] [growth_spin keep|omega] [growth_steps N] [growth_reneighbor N] [lost warn|error]
+                         [growth_rate f] [growth_every N] [growth_spin keep|omega] [growth_steps N] [growth_reneighbor N] [lost warn|error]
                          [max_levels M]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a

@@ -35,6 +35,8 @@ class Growth : protected Pointers {
     int steps = 1;           // at most r_reg / steps per step
     int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth
     bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
+    int every = 10;          // relax and free: growth evaluated every this many steps (and
+                             // right after each neighbour build), by that many rate steps
   };
 
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
