@@ -38,17 +38,21 @@ VARIANTS = [
     L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0, seeds=SEEDS),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
-    # the paper's growth threshold (1.5 % of the diameter) and ours (0.1 %), relax rule: see validation/README.md
-    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 relax thr 1.5%", paper=-0.018,
+    # the relax growth rule (default rate 0.1 % of the diameter per collision time) with the
+    # paper's growth threshold (1.5 % of the diameter) and with 0.1 % as the cap
+    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 relax, cap 1.5%", paper=-0.018,
         seeds=SEEDS, grule="relax"),
-    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 relax thr 0.1%", paper=-0.018, seeds=SEEDS, grule="relax"),
-    # the paper's threshold rule at its threshold; the relax rule at 1.5 % growing at 0.1 % per collision time
-    mcg("mcg421_thr15_threshold", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 paper rule thr 1.5%",
+    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 relax, cap 0.1%", paper=-0.018, seeds=SEEDS, grule="relax"),
+    # the paper's threshold rule at its threshold
+    mcg("mcg421_thr15_threshold", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 paper rule, 1.5%",
         paper=-0.018, seeds=SEEDS[:1], grule="threshold"),
-    mcg("mcg421_thr15_rate001", 0.02, 0.01, False, thr="0.015", label="MCG 4/2/1 relax thr 1.5% rate 0.1%",
-        seeds=SEEDS[:1], grule="relax", grate="0.001"),
-    mcg("mcg421_thr15_rate0003", 0.02, 0.01, False, thr="0.015", label="MCG 4/2/1 relax thr 1.5% rate 0.03%",
-        seeds=SEEDS[:1], grule="relax", grate="0.0003"),
+    # the relax rule growing at 1.5 % of the diameter per collision time (the threshold as the
+    # rate), and at 0.1 % evaluated every step: both ran before growth_every (10) existed, so
+    # every step; a rerun would evaluate every 10 steps
+    mcg("mcg421_thr15_rate15", 0.02, 0.01, False, thr="0.015", label="relax, cap and rate 1.5%",
+        seeds=SEEDS[:2], grule="relax", grate="0.015"),
+    mcg("mcg421_every1", 0.02, 0.01, False, label="relax, cap 0.1%, every step", seeds=SEEDS[1:2],
+        grule="relax"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
     # controls: growth that does no work (free); the bed refined to l = 1 while it settles and
     # discharged with no zones (settleref)
