@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "atom.h"
+#include "error.h"
+#include <cstdio>
 #include "atom_vec.h"
 #include "comm.h"
 #include "domain.h"
@@ -110,6 +112,13 @@ void Entities::assign_tags()
   int total = 0;
   MPI_Allreduce(&nnew, &total, 1, MPI_INT, MPI_SUM, world);
   const int base = std::max(maxall, factor_->tag_floor());
+  // tags only grow (a removed entity's tag is not given again): they are int
+  if ((bigint)base + total > (bigint)MAXTAGINT) {
+    char msg[300];
+    snprintf(msg, sizeof msg, "MCG: atom IDs would exceed the largest ID %d (highest so far %d, %d new): the run "
+             "created and removed too many entities for the 32-bit atom IDs of LIGGGHTS 3.8", (int)MAXTAGINT, base, total);
+    error->all(FLERR, msg);
+  }
   int next = base + before - nnew + 1;
   for (int i = 0; i < nlocal; ++i)
     if (tag[i] == 0) tag[i] = next++;

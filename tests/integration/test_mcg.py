@@ -617,3 +617,35 @@ class Outlet(unittest.TestCase):
                 self.assertGreater(m_out, 0.3 * b["mass"], "too little went through the outlet to test it")
                 # the grains are marked as they enter the zone: none is refined
                 self.assertLess(abs(a["mass"] + m_out - b["mass"]), 1e-12 * b["mass"])
+
+
+class Tags(unittest.TestCase):
+    """Atom IDs only grow under MCG and are 32-bit: running out of them is an error naming the
+    cause, never a wrap-around (an entity with ID 2147483640 refined into 8 needs IDs beyond
+    2^31 - 1). The hash map works with the MCG fixes."""
+
+    def test_overflow_is_refused(self):
+        data = """LIGGGHTS data file
+
+1 atoms
+2 atom types
+
+0 0.02 xlo xhi
+0 0.02 ylo yhi
+0 0.02 zlo zhi
+
+Atoms
+
+2147483640 1 0.002 2500 0.01 0.01 0.01
+"""
+        s = base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", gravity=False, floor=False)
+        s = s.replace("atom_modify   map array", "atom_modify   map hash")
+        s = s.replace("region        domain block 0 0.02 0 0.02 0 0.02 units box\ncreate_box    2 domain\n",
+                      "read_data data.grain\n")
+        s += """run 1
+region zone block INF INF INF INF INF INF units box
+fix ref all mcg/refine region zone target 1 every 10
+run 100
+"""
+        wd, out = H.run(s, files={"data.grain": data}, expect_fail=True)
+        self.assertIn("atom IDs would exceed the largest ID 2147483647", out)
