@@ -649,3 +649,31 @@ run 100
 """
         wd, out = H.run(s, files={"data.grain": data}, expect_fail=True)
         self.assertIn("atom IDs would exceed the largest ID 2147483647", out)
+
+
+class FixOrder(unittest.TestCase):
+    """A zone defined before the first run comes before LIGGGHTS' contact-history fix in the
+    fix list. LIGGGHTS 3.8 runs every contacthistory fix first in pre_exchange whatever the
+    order (Modify::list_init_pre_exchange), and the zones' deletions carry the per-atom
+    histories with avec->copy: the run is the same, to the last digit, wherever the zone
+    stands."""
+
+    def run_order(self, zone_first):
+        s = base(lz=0.03, mu=0.5) + fill(0.002, 0.3, 0.001, 0.029)
+        zone = "region zr block INF INF INF INF INF 0.012 units box\nfix fine all mcg/refine region zr target 1 every 100\n"
+        if zone_first:
+            s += zone + "run 1\n"
+        else:
+            s += "run 1\n" + zone
+        s += "run 30000\n" + STATE.format(tag="after") + \
+            'variable xs equal xcm(all,x)\nvariable ws equal c_rke\nprint "MCG digits ${xs} ${ws} ${etot}"\n'
+        wd, out = H.run(s)
+        return state(out, "after"), H.marked(out, "digits")
+
+    def test_zone_before_or_after_the_first_run(self):
+        a, da = self.run_order(True)
+        b, db = self.run_order(False)
+        self.assertGreater(a["nref"], 0)
+        self.assertEqual(a["n"], b["n"])
+        self.assertEqual(a["nref"], b["nref"])
+        self.assertEqual(da, db)
