@@ -30,7 +30,7 @@ def loop_time(binary, model, args, extra=()):
            "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)] + list(extra)
     if args.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
-    out = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout.decode()
+    out = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout.decode(errors="replace")
     times = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
     if len(times) < 2:
         sys.exit("benchmark run failed (%s %s):\n%s" % (binary, model, out[-3000:]))
