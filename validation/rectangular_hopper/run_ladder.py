@@ -63,7 +63,7 @@ VARIANTS = [
     # rule, omega kept while growing) and each of the three changes alone; all three together
     # is mcg421_thr15
     mcg("abl_old", 0.02, 0.01, False, thr="0.015", label="earlier transitions", seeds=SEEDS[:1],
-        grule="threshold", gspin="omega", pattern="touching"),
+        grule="threshold", gspin="omega", pattern="touching", lost="warn"),
     mcg("abl_pattern", 0.02, 0.01, False, thr="0.015", label="sibling-free pattern only", seeds=SEEDS[:1],
         grule="threshold", gspin="omega", pattern="paper"),
     mcg("abl_rule", 0.02, 0.01, False, thr="0.015", label="relax rule only", seeds=SEEDS[:1],
