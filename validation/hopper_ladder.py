@@ -115,6 +115,16 @@ def represented0(log, lfill):
 
 
 DIAG = ("ke_low_J", "solid_fraction_low", "shrunk_mass_share_slot")  # discharge.txt columns 6-8 (new runs)
+DIAG_ALL = DIAG + ("growth_work_J",)  # and the work done by growth in the whole run (its log)
+
+
+def growth_work(log):
+    """work done by growth over the run [J], from fix mcg/factor's last report (0: no growth)"""
+    w = 0.0
+    for line in open(log, errors="replace"):
+        if "work done by growth" in line:
+            w = float(line.split("work done by growth")[1].split()[0])
+    return w
 
 
 def _mean(xs):
@@ -131,6 +141,8 @@ def collect_run(case, v, out, args):
     if win and all(len(x) >= 8 for x in win):  # the diagnostics, over the steady window
         diag = dict((k, _mean([x[5 + i] for x in win])) for i, k in enumerate(DIAG))
     log = os.path.join(out, "log.liggghts")
+    if diag is not None:
+        diag["growth_work_J"] = growth_work(log)
     rev = os.path.join(out, "revision")
     return dict(rate=r, se=se, t0=t0, t1=t1, rep0=represented0(log, v.lfill), entities_mean=_mean(ents),
                 loop_s=loop_time(log), wall_s=float(open(os.path.join(out, "wall_s")).read()),
@@ -157,7 +169,7 @@ def collect(case, args):
         else:
             se = runs[0]["se"]
         with_diag = [x["diag"] for x in runs if x["diag"] is not None]
-        diag = dict((k, _mean([x[k] for x in with_diag])) for k in DIAG) if with_diag else None
+        diag = dict((k, _mean([x[k] for x in with_diag])) for k in DIAG_ALL) if with_diag else None
         revs = sorted(set(x["revision"] for x in runs))
         rows.append(dict(v=v, rate=_mean(rates), se=se, t0=runs[0]["t0"], t1=min(x["t1"] for x in runs),
                          rep0=_mean([x["rep0"] for x in runs]),
@@ -198,7 +210,7 @@ def write_csv(case, rows, args, argv):
         w.writerow(["variant", "rate_kg_s", "rate_stderr_kg_s", "delta", "delta_stderr", "paper_delta",
                     "zone_distance_orifice_sizes", "window_t0_s", "window_t1_s", "primary_particles_at_opening",
                     "mean_entities", "dt_s", "loop_time_s", "wall_s", "t_norm", "paper_t_norm", "entities_norm",
-                    "dt_ratio", "t_norm_over_entities_x_dt_ratio", "n_seeds", "seed_rates_kg_s"] + list(DIAG))
+                    "dt_ratio", "t_norm_over_entities_x_dt_ratio", "n_seeds", "seed_rates_kg_s"] + list(DIAG_ALL))
         for x in rows:
             v = x["v"]
             w.writerow([v.label, "%.5g" % x["rate"], "%.2g" % x["se"], "%.4f" % x["delta"], "%.4f" % x["delta_se"],
@@ -210,7 +222,7 @@ def write_csv(case, rows, args, argv):
                         "%.3f" % (x["t_norm"] / x["cost_model"]),
                         "" if v.seeds is None else len(x["seed_rates"]),
                         "" if v.seeds is None else ";".join("%.5g" % r for r in x["seed_rates"])]
-                       + ["" if x["diag"] is None else "%.4g" % x["diag"][k] for k in DIAG])
+                       + ["" if x["diag"] is None else "%.4g" % x["diag"][k] for k in DIAG_ALL])
     print(open(path).read())
 
 
@@ -332,10 +344,10 @@ def plots(case, rows):
 
     diag = [x for x in rows if x["diag"] is not None]
     if diag:
-        fig, axes = plt.subplots(1, 3, figsize=(max(9.0, 3 * (0.45 * len(diag) + 1)), 4))
+        fig, axes = plt.subplots(1, 4, figsize=(max(12.0, 4 * (0.45 * len(diag) + 1)), 4.4))
         titles = ("kinetic energy, lowest two slot widths [J]", "solid fraction, lowest two slot widths",
-                  "shrunk mass share in the slot")
-        for ax, k, t in zip(axes, DIAG, titles):
+                  "shrunk mass share in the slot", "work done by growth in the run [J]")
+        for ax, k, t in zip(axes, DIAG_ALL, titles):
             ax.bar(range(len(diag)), [x["diag"][k] for x in diag], 0.6, color="C0")
             for i, x in enumerate(diag):
                 if x["v"].seeds is not None:
