@@ -54,6 +54,9 @@ VARIANTS = [
     mcg("mcg421_every1", 0.02, 0.01, False, label="relax, cap 0.1%, every step", seeds=SEEDS[1:2],
         grule="relax"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
+    # the paper's mixing of the contact parameters (the mean of the dampings) for mixed factors
+    mcg("mcg421_params", 0.02, 0.01, False, label="relax, cap 0.1%, mixing params", seeds=SEEDS[:1],
+        mixing="params"),
     # controls: growth that does no work (free); the bed refined to l = 1 while it settles and
     # discharged with no zones (settleref)
     mcg("mcg421_free", 0.02, 0.01, False, label="MCG 4/2/1 free growth (no work)", seeds=SEEDS[:1], grule="free"),
