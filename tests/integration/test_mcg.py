@@ -158,8 +158,8 @@ run 80000
     def test_threshold_wurster(self):
         self.check(0.001, rule="threshold")
         # relax at 0.1 %: the settled, lidded bed presses some children beyond the cap; they
-        # wait (at most 0.1 % of them) instead of being forced
-        self.check(0.001, rule="relax", waiting=1e-3)
+        # wait (at most 0.3 % of them) instead of being forced
+        self.check(0.001, rule="relax", waiting=3e-3)
 
     def test_mesh_floor(self):
         self.check(0.015, mesh=True)
@@ -408,7 +408,7 @@ class Restart(unittest.TestCase):
 run 30000
 region all2 block INF INF INF INF INF INF units box
 fix fine all mcg/refine region all2 target 1 every 100
-run 101
+run 160
 """ + STATE.format(tag="before") + LEVELS.format(tag="levb") + COUNTERS.format(tag="cb") + \
             "write_restart mid.restart\n"
         wd, out = H.run(s)

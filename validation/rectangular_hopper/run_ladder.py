@@ -68,11 +68,11 @@ VARIANTS = [
     mcg("abl_old", 0.02, 0.01, False, thr="0.015", label="earlier transitions", seeds=SEEDS[:1],
         grule="threshold", gspin="omega", pattern="touching", lost="warn"),
     mcg("abl_pattern", 0.02, 0.01, False, thr="0.015", label="sibling-free pattern only", seeds=SEEDS[:1],
-        grule="threshold", gspin="omega", pattern="paper"),
+        grule="threshold", gspin="omega", pattern="paper", lost="warn"),
     mcg("abl_rule", 0.02, 0.01, False, thr="0.015", label="relax rule only", seeds=SEEDS[:1],
         grule="relax", gspin="omega", pattern="touching"),
     mcg("abl_spin", 0.02, 0.01, False, thr="0.015", label="I omega kept only", seeds=SEEDS[:1],
-        grule="threshold", gspin="keep", pattern="touching"),
+        grule="threshold", gspin="keep", pattern="touching", lost="warn"),
     # zone-placement study (threshold 0.1 %)
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
