@@ -50,6 +50,13 @@ mcg_integration_test(example.rectangular_hopper test_examples RectangularHopper)
 mcg_integration_test(example.conical_hopper test_examples ConicalHopper)
 mcg_integration_test(mcg.inheritance test_mcg Inheritance)
 mcg_integration_test(mcg.residence test_mcg Residence)
+mcg_integration_test(mcg.outlet test_mcg Outlet)
+mcg_integration_test(mcg.tags test_mcg Tags)
+mcg_integration_test(mcg.fix_order test_mcg FixOrder)
+mcg_integration_test(factor.lost test_factor Lost)
+# level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
+mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
+mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)
