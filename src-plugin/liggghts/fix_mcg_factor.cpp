@@ -53,7 +53,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   nmax_level_(0),
   growth_(0.0),
   growth_unit_(NULL),
-    lost_error_(true),
+  lost_error_(true),
   expected_(-1),
   n_cg_models_(0),
   pair_table_(NULL),
@@ -71,6 +71,21 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 {
   LIGGGHTS_MCG::Growth::Settings gs;
   bool have_rate = false;
+  // 'keyword N' with N >= 1
+  auto steps_keyword = [&](int iarg, const char *name, const char *what) {
+    if (iarg + 1 >= narg) {
+      char msg[200];
+      snprintf(msg, sizeof msg, "keyword '%s' needs %s", name, what);
+      error->fix_error(FLERR, this, msg);
+    }
+    const int n = force->inumeric(FLERR, arg[iarg + 1]);
+    if (n < 1) {
+      char msg[200];
+      snprintf(msg, sizeof msg, "'%s' must be >= 1, got '%s'", name, arg[iarg + 1]);
+      error->fix_error(FLERR, this, msg);
+    }
+    return n;
+  };
   if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
   if (igroup != 0)
@@ -111,39 +126,21 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       }
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_steps") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_steps' needs a number of steps");
-      gs.steps = force->inumeric(FLERR, arg[iarg + 1]);
-      if (gs.steps < 1) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "'growth_steps' must be >= 1, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      gs.steps = steps_keyword(iarg, "growth_steps", "a number of steps");
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_reneighbor' needs a number of steps");
-      gs.reneigh_gap = force->inumeric(FLERR, arg[iarg + 1]);
-      if (gs.reneigh_gap < 1) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "'growth_reneighbor' must be >= 1, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      gs.reneigh_gap = steps_keyword(iarg, "growth_reneighbor", "a number of steps");
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_rule") == 0) {
       if (iarg + 1 >= narg || !mcg::parse_growth_rule(arg[iarg + 1], gs.rule)) {
         char msg[200];
-        snprintf(msg, sizeof msg, "keyword 'growth_rule' expects 'relax' or 'threshold', got '%s'",
+        snprintf(msg, sizeof msg, "keyword 'growth_rule' expects 'relax', 'threshold' or 'free', got '%s'",
                  iarg + 1 < narg ? arg[iarg + 1] : "");
         error->fix_error(FLERR, this, msg);
       }
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_every") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_every' needs a number of steps");
-      gs.every = force->inumeric(FLERR, arg[iarg + 1]);
-      if (gs.every < 1) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "'growth_every' must be >= 1, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      gs.every = steps_keyword(iarg, "growth_every", "a number of steps");
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_spin") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "keep") && strcmp(arg[iarg + 1], "omega"))) {
@@ -258,6 +255,9 @@ void FixMcgFactor::init()
 {
   fix_factor_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
+  outlets_.clear();
+  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify))
+    if (LIGGGHTS_MCG::MassflowView::deletes(f)) outlets_.push_back(f);
   if (growth_ > 0.0) {
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
@@ -342,20 +342,26 @@ void FixMcgFactor::setup(int)
 void FixMcgFactor::pre_exchange()
 {
   leaving_.clear();
+  // the fixed faces of the box (-inf / +inf where a face is not fixed): one pass over the atoms
+  double lo[3], hi[3];
+  bool any = false;
+  for (int d = 0; d < 3; ++d) {
+    const bool flo = !domain->periodicity[d] && domain->boundary[d][0] == 1;
+    const bool fhi = !domain->periodicity[d] && domain->boundary[d][1] == 1;
+    lo[d] = flo ? domain->boxlo[d] : -HUGE_VAL;
+    hi[d] = fhi ? domain->boxhi[d] : HUGE_VAL;
+    any = any || flo || fhi;
+  }
+  if (!any) return;
   const int nlocal = atom->nlocal;
   double **const x = atom->x;
   const double *const l = fix_factor_->vector_atom;
-  for (int d = 0; d < 3; ++d) {
-    if (domain->periodicity[d]) continue;
-    const bool lo = domain->boundary[d][0] == 1, hi = domain->boundary[d][1] == 1;
-    if (!lo && !hi) continue;
-    for (int i = 0; i < nlocal; ++i)
-      if ((lo && x[i][d] < domain->boxlo[d]) || (hi && x[i][d] >= domain->boxhi[d])) {
-        if (leaving_.size() >= 5 * MAX_NAMED) break;
-        const double rec[5] = {(double)atom->tag[i], x[i][0], x[i][1], x[i][2], l[i]};
-        leaving_.insert(leaving_.end(), rec, rec + 5);
-      }
-  }
+  for (int i = 0; i < nlocal && leaving_.size() < 5 * MAX_NAMED; ++i)
+    if (x[i][0] < lo[0] || x[i][0] >= hi[0] || x[i][1] < lo[1] || x[i][1] >= hi[1] || x[i][2] < lo[2] ||
+        x[i][2] >= hi[2]) {
+      const double rec[5] = {(double)atom->tag[i], x[i][0], x[i][1], x[i][2], l[i]};
+      leaving_.insert(leaving_.end(), rec, rec + 5);
+    }
 }
 
 /* atoms deleted by outlets so far (read without compute_vector(), which would restart the
@@ -363,8 +369,7 @@ void FixMcgFactor::pre_exchange()
 double FixMcgFactor::outlet_deletions() const
 {
   double deleted = 0.0;
-  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify))
-    if (LIGGGHTS_MCG::MassflowView::deletes(f)) deleted += LIGGGHTS_MCG::MassflowView::deleted(f);
+  for (FixMassflowMesh *f : outlets_) deleted += LIGGGHTS_MCG::MassflowView::deleted(f);
   return deleted;
 }
 

@@ -106,6 +106,12 @@ class FixMcgFactor : public Fix {
   void error_all_from_any(bool mine, const char *msg);
   void check_lost(bool setup, bigint inserted, bigint present);
   double outlet_deletions() const;
+ public:
+  // the outlets that delete atoms (fix massflow/mesh delete_atoms yes), found at init
+  const std::vector<class FixMassflowMesh *> &outlets() const { return outlets_; }
+
+ private:
+  std::vector<class FixMassflowMesh *> outlets_;
 
   // growth (only with the 'growth' keyword)
   double growth_;                   // overlap threshold, fraction of the current diameter

@@ -182,8 +182,7 @@ void FixMcgZone::pre_exchange()
 void FixMcgZone::collect_marked()
 {
   marked_.clear();
-  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify)) {
-    if (!LIGGGHTS_MCG::MassflowView::deletes(f)) continue;
+  for (FixMassflowMesh *f : factor_->outlets()) {
     for (int tag : LIGGGHTS_MCG::MassflowView::marked(f)) {
       const int i = atom->map(tag);
       if (i < 0 || i >= atom->nlocal) continue;

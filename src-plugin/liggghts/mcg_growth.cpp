@@ -137,7 +137,7 @@ bool Growth::step(bool *reneighbor)
   const bool relax = s_.rule == mcg::GrowthRule::Relax;
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
   double ratio = 0.0, work = 0.0;
-  std::vector<double> dist;
+  std::vector<double> dist, hw;  // neighbour distances; wall distances within reach (work tally)
   for (size_t k = 0; k < grow_.size(); ++k) {
     const int i = grow_[k];
     const double r = radius[i], r_reg = factor_->regular_radius(i);
@@ -159,7 +159,7 @@ bool Growth::step(bool *reneighbor)
       g.neighbour(dist[q], radius[j], radius[j] < factor_->regular_radius(j) * SHRUNK);
     }
     double delta[3];
-    std::vector<double> hw;  // wall distances, for the work tally
+    hw.clear();
     for (PrimitiveWall *pw : primitive_walls_) {
       const double h = pw->resolveContact(x[i], r, delta) + r;
       g.wall(h);
