@@ -207,3 +207,18 @@ TEST(Growth, WorkIsTheElasticEnergyAddedAndSpinKeepsAngularMomentum)
   EXPECT_NEAR(0.4 * r2 * r2 * (w * spin_scale(r, r2)), 0.4 * r * r * w, 1e-14);
 }
 
+
+TEST(Growth, FreeRuleNeverCreatesOverlap)
+{
+  // the free rule is the relax limit with no allowance and no rate: up to contact, no further
+  GrowthLimit g(0.3, 1.0, 0.0, 0.0);
+  g.neighbour(1.8, 1.0, false);
+  g.wall(0.9);
+  EXPECT_DOUBLE_EQ(g.radius(), 0.8);
+  GrowthLimit o(0.8, 1.0, 0.0, 0.0);  // already touching: stays
+  o.neighbour(1.79, 1.0, false);
+  EXPECT_DOUBLE_EQ(o.radius(), 0.8);
+  GrowthLimit f(0.3, 1.0, 0.0, 0.0);  // nothing in reach: full size
+  f.neighbour(3.0, 1.0, false);
+  EXPECT_DOUBLE_EQ(f.radius(), 1.0);
+}
