@@ -3,10 +3,12 @@
 #include "fix_mcg_refine.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "atom.h"
+#include "update.h"
 #include "error.h"
 #include "fix_mcg_factor.h"
 #include "mcg_entities.h"
@@ -16,7 +18,7 @@
 
 using namespace LAMMPS_NS;
 
-FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false)
+FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false), random_(false), seed_(0)
 {
   char msg[200];
   int iarg = iarg_;
@@ -28,11 +30,30 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
       }
       touching_ = strcmp(arg[iarg + 1], "touching") == 0;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "orient") == 0) {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "axes") && strcmp(arg[iarg + 1], "random"))) {
+        snprintf(msg, sizeof msg, "keyword 'orient' expects 'axes' or 'random', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
+        error->fix_error(FLERR, this, msg);
+      }
+      random_ = strcmp(arg[iarg + 1], "random") == 0;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "seed") == 0) {
+      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'seed' expects a positive integer");
+      char *end = nullptr;
+      const long long sd = strtoll(arg[iarg + 1], &end, 10);
+      if (sd <= 0 || *end != '\0') {
+        snprintf(msg, sizeof msg, "keyword 'seed' expects a positive integer, got '%s'", arg[iarg + 1]);
+        error->fix_error(FLERR, this, msg);
+      }
+      seed_ = (unsigned long long)sd;
+      iarg += 2;
     } else {
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern, orient, seed)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
+  if (seed_ && !random_) error->fix_error(FLERR, this, "keyword 'seed' is only used with 'orient random'");
+  if (random_ && !seed_) seed_ = 5489;  // a fixed default: runs are reproducible
 }
 
 /* a grain that is still growing waits until it has its regular size: the sibling-free
@@ -52,8 +73,9 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
 
   for (int p : parents) {
     const double l = factor_->factor()[p];
-    const mcg::RefinePattern pat = touching_ ? mcg::refine_pattern_touching(l, target_) : mcg::refine_pattern(l, target_);
+    mcg::RefinePattern pat = touching_ ? mcg::refine_pattern_touching(l, target_) : mcg::refine_pattern(l, target_);
     if (pat.k <= 0) continue;  // unreachable targets are refused in check_levels()
+    if (random_) mcg::rotate_pattern(pat, mcg::pattern_rotation(seed_, (unsigned long long)atom->tag[p], (unsigned long long)update->ntimestep));
     // copies: the atom arrays may be reallocated by create_atom
     const double R = atom->radius[p], m = atom->rmass[p];
     const double xp[3] = {atom->x[p][0], atom->x[p][1], atom->x[p][2]};

@@ -1,6 +1,6 @@
 /* liggghts-mcg: refinement zone.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID group mcg/refine region R target l every N [pattern paper|touching]
+   fix ID group mcg/refine region R target l every N [pattern paper|touching] [orient axes|random] [seed S]
 
    Every N steps, each full-size entity of the group inside region R with a factor above l is
    replaced by 8 entities of half its factor in the paper's sibling-free cubic pattern (or,
@@ -8,7 +8,8 @@
    with its velocity and w_child = w (l_parent / l_child) at the regular size, born shrunk
    inside its sphere and grown by fix mcg/factor. Repeats in later checks until the target is
    reached; never finer than the target. 'pattern touching' keeps the earlier pattern whose
-   children touch each other (for comparison only). */
+   children touch each other (for comparison only). 'orient random' turns each parent's pattern
+   by a uniform random rotation, a function of (S, the parent's tag, the step). */
 #ifdef FIX_CLASS
 
 FixStyle(mcg/refine,FixMcgRefine)
@@ -34,6 +35,8 @@ class FixMcgRefine : public FixMcgZone {
 
  private:
   bool touching_;  // the earlier, touching pattern (comparison runs)
+  bool random_;    // orient random: each pattern turned by its own uniform rotation
+  unsigned long long seed_;
 };
 
 }  // namespace LAMMPS_NS

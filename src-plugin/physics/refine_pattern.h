@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace mcg {
@@ -113,6 +114,56 @@ inline RefinePattern refine_pattern_touching(double l, double target)
     p.pos = {{{0.5, 0.0, 0.0}}, {{-0.5, 0.0, 0.0}}};
   }
   return p;
+}
+
+/* ---- orientation of the pattern ----
+   The pattern above is laid out along the box axes. Refined in a bed, every parent then
+   leaves the same axis-aligned simple-cubic cluster, and a zone full of them holds flat
+   layers aligned with the walls and the floor. A rotation about the parent's centre keeps
+   everything above (centre of mass, sibling distances, children inside the parent's sphere);
+   a random one, different for each parent, leaves no preferred direction. */
+
+/* splitmix64: a reproducible 64-bit hash, the same on every rank and build */
+inline std::uint64_t mix64(std::uint64_t z)
+{
+  z += 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+/* a uniform number in [0, 1) from a hash */
+inline double unit_of(std::uint64_t h) { return (double)(h >> 11) * (1.0 / 9007199254740992.0); }
+
+/* a rotation matrix (row-major) uniformly distributed over SO(3), from three uniforms in
+   [0, 1) (Shoemake's unit quaternion) */
+inline std::array<double, 9> uniform_rotation(double u1, double u2, double u3)
+{
+  const double TWO_PI = 6.283185307179586;
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double x = a * std::sin(TWO_PI * u2), y = a * std::cos(TWO_PI * u2);
+  const double z = b * std::sin(TWO_PI * u3), w = b * std::cos(TWO_PI * u3);
+  return {1 - 2 * (y * y + z * z), 2 * (x * y - z * w),     2 * (x * z + y * w),
+          2 * (x * y + z * w),     1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+          2 * (x * z - y * w),     2 * (y * z + x * w),     1 - 2 * (x * x + y * y)};
+}
+
+/* the rotation for one refinement: a function of (seed, the parent's tag, the step) only,
+   so that a run gives the same children on any number of ranks */
+inline std::array<double, 9> pattern_rotation(std::uint64_t seed, std::uint64_t tag, std::uint64_t step)
+{
+  const std::uint64_t h0 = mix64(mix64(mix64(seed) ^ tag) ^ step);
+  const std::uint64_t h1 = mix64(h0), h2 = mix64(h1);
+  return uniform_rotation(unit_of(h0), unit_of(h1), unit_of(h2));
+}
+
+/* the pattern's offsets turned by a rotation matrix */
+inline void rotate_pattern(RefinePattern &p, const std::array<double, 9> &m)
+{
+  for (auto &q : p.pos) {
+    const std::array<double, 3> o = q;
+    for (int i = 0; i < 3; ++i) q[i] = m[3 * i] * o[0] + m[3 * i + 1] * o[1] + m[3 * i + 2] * o[2];
+  }
 }
 
 /* factor of the grain made by bundling two entities of factor l: cbrt(2 l^3) */

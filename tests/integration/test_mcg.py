@@ -449,6 +449,13 @@ class BadInput(unittest.TestCase):
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 3 every 10\n",
                    "target factor 3 cannot be reached", "factor 2")
 
+    def test_bad_orientation(self):
+        r = "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10 "
+        self.fails(r + "orient sideways\n", "mcg/refine", "'orient' expects 'axes' or 'random'", "sideways")
+        self.fails(r + "orient random seed 12x\n", "mcg/refine", "'seed' expects a positive integer", "12x")
+        self.fails(r + "orient random seed -3\n", "mcg/refine", "'seed' expects a positive integer", "-3")
+        self.fails(r + "seed 7\n", "mcg/refine", "'seed' is only used with 'orient random'")
+
     def test_needs_growth(self):
         s = base(lz=0.02).replace("growth 0.015", "") + single(1, 0.006, 0.006, 0.005, 0.002) + \
             "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10\nrun 10\n"

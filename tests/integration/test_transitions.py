@@ -38,14 +38,22 @@ class IsolatedRefinement(unittest.TestCase):
     """One grain at rest, no gravity, refined in empty space: its children must stay at rest
     through their whole growth, for every ladder step and threshold."""
 
-    def check(self, rule, threshold, l_parent, k_children):
+    def check(self, rule, threshold, l_parent, k_children, orient="axes"):
         s = empty_space(rule, threshold) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
         s += "run 1\n" + STATE.format(tag="before") + TRACK + """
 region zone block INF INF INF INF INF INF units box
-fix ref all mcg/refine region zone target 1 every 10
+fix ref all mcg/refine region zone target 1 every 10 orient %s
 run 3000
-""" + STATE.format(tag="after")
+variable skew atom abs(abs(x-0.01)-abs(y-0.01))
+compute skew all reduce max v_skew
+fix skew all ave/time 1 1 1 c_skew file skew.txt
+""" % orient + STATE.format(tag="after")
         wd, out = H.run(s)
+        skew = H.read_table(os.path.join(wd, "skew.txt"))[-1][1]
+        if orient == "axes" and k_children == 8:  # the cube along the box axes
+            self.assertLess(skew, 1e-12)
+        if orient == "random":  # turned: the cube's corners off the diagonals
+            self.assertGreater(skew, 0.01 * DP)
         b, a = state(out, "before"), state(out, "after")
         self.assertEqual(a["n"], k_children)
         self.assertEqual(a["nref"], 1)
@@ -64,6 +72,13 @@ run 3000
             for thr in (0.015, 0.001):
                 with self.subTest(rule=rule, threshold=thr):
                     self.check(rule, thr, 2.0, 8)
+
+    def test_turned_pattern(self):
+        # orient random: each parent's pattern turned by its own rotation, still sibling-free
+        for rule in ("relax", "threshold"):
+            for l, k in ((2.0, 8), (4.0 ** (1.0 / 3.0), 4)):
+                with self.subTest(rule=rule, children=k):
+                    self.check(rule, 0.015, l, k, orient="random")
 
     def test_intermediate_steps(self):
         # n = 2 and n = 4 grains split into 2 and 4 primary particles

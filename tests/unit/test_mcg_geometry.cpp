@@ -77,6 +77,44 @@ TEST(Refine, HalvingLadderAndIntermediates)
   EXPECT_NEAR(bundled_factor(1.0), std::cbrt(2.0), 1e-15);
 }
 
+TEST(Refine, TurnedPatternKeepsEverythingAndHasNoPreferredDirection)
+{
+  // a rotation is orthonormal with determinant +1; the turned pattern stays sibling-free, inside
+  // the parent's sphere, centre of mass kept; the same (seed, tag, step) gives the same turn
+  double mean[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
+  const int n = 20000;
+  for (int t = 0; t < n; ++t) {
+    const std::array<double, 9> m = pattern_rotation(5489, 1000 + t, 77);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double dot = 0;
+        for (int k = 0; k < 3; ++k) dot += m[3 * i + k] * m[3 * j + k];
+        ASSERT_NEAR(dot, i == j ? 1.0 : 0.0, 1e-14);
+      }
+    const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+    ASSERT_NEAR(det, 1.0, 1e-14);
+    for (int i = 0; i < 3; ++i) {  // where the pattern's x axis goes
+      mean[i] += m[3 * i] / n;
+      sq[i] += m[3 * i] * m[3 * i] / n;
+    }
+    if (t < 200)
+      for (double l : {2.0, std::cbrt(2.0), std::cbrt(4.0)}) {
+        RefinePattern p = refine_pattern(l, 1.0);
+        rotate_pattern(p, m);
+        check_sibling_free(p, 1.0 / l);
+      }
+  }
+  // uniform over the sphere: mean 0, each component's mean square 1/3 (standard error ~0.002)
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(mean[i], 0.0, 0.02);
+    EXPECT_NEAR(sq[i], 1.0 / 3.0, 0.01);
+  }
+  EXPECT_EQ(pattern_rotation(1, 2, 3), pattern_rotation(1, 2, 3));
+  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 3, 3));
+  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(2, 2, 3));
+  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 2, 4));
+}
+
 TEST(Pairing, NearestAvailableOncePerPass)
 {
   // a row 0, 1, 2.5 (spacing in units of the search radius 1.2): 0-1 pair, 2.5 waits

@@ -57,6 +57,16 @@ VARIANTS = [
     # the paper's mixing of the contact parameters (the mean of the dampings) for mixed factors
     mcg("mcg421_params", 0.02, 0.01, False, label="relax, cap 0.1%, mixing params", seeds=SEEDS[:1],
         mixing="params"),
+    # the refinement pattern turned by a random rotation for each parent (orient random)
+    mcg("mcg421_rot", 0.02, 0.01, False, label="relax, cap 0.1%, pattern turned", seeds=SEEDS,
+        grule="relax", orient="random"),
+    mcg("mcg421_thr15_rot", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, pattern turned",
+        seeds=SEEDS, grule="relax", orient="random"),
+    # the zones there while the hopper fills and settles (zsettle): no bed refined in place
+    mcg("mcg421_zs", 0.02, 0.01, False, label="relax, cap 0.1%, zones while settling", seeds=SEEDS,
+        grule="relax", zsettle="1"),
+    mcg("mcg421_thr15_zs", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, zones while settling",
+        seeds=SEEDS, grule="relax", zsettle="1"),
     # controls: growth that does no work (free); the bed refined to l = 1 while it settles and
     # discharged with no zones (settleref)
     mcg("mcg421_free", 0.02, 0.01, False, label="MCG 4/2/1 free growth (no work)", seeds=SEEDS[:1], grule="free"),
