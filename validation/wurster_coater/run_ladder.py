@@ -93,6 +93,13 @@ def core_variants(zone, zone_all):
         V("mcg6-3", "MCG 6/3", "mcg", 6, 0, 3, paper_res=0.342, paper_circ=0.218, paper_tdem=0.045, paper_n=0.017,
           zone=zo),
     ]
+    # the rows above ran with the earlier level transitions (touching pattern, threshold rule,
+    # omega kept while growing); these repeat MCG 2/1 and 4/2/1 with the current defaults
+    # (sibling-free pattern, relax growth rule, I omega kept)
+    vs.append(V("mcg2-1-relax", "MCG 2/1, current transitions", "mcg", 2, 0, 1, group="transitions",
+                paper_res=0.054, paper_circ=0.03, zone=zone))
+    vs.append(V("mcg4-2-1-relax", "MCG 4/2/1, current transitions", "mcg", 4, 2, 1, group="transitions",
+                paper_res=0.09, paper_circ=0.072, zone=zo))
     for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
         vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc, zone=zo))
     return vs
