@@ -53,6 +53,10 @@ mcg_integration_test(mcg.residence test_mcg Residence)
 mcg_integration_test(mcg.outlet test_mcg Outlet)
 mcg_integration_test(mcg.tags test_mcg Tags)
 mcg_integration_test(mcg.fix_order test_mcg FixOrder)
+# how new entities inherit per-atom properties: intensive, extensive, LIGGGHTS' bookkeeping
+mcg_integration_test(mcg.inherit_extensive test_inherit Extensive)
+mcg_integration_test(mcg.inherit_bookkeeping test_inherit Bookkeeping)
+mcg_integration_test(mcg.inherit_bad_input test_inherit BadInput)
 mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <algorithm>
+#include <string>
 
 #include "atom.h"
 #include "comm.h"
@@ -32,6 +33,17 @@ static bool is_number(const char *s)
   char *end = NULL;
   strtod(s, &end);
   return end != s && *end == '\0';
+}
+
+// the keywords, in the order of the documentation ('extensive' takes IDs up to the next one)
+static const char *const KEYWORDS[] = {"dp", "growth", "growth_rule", "growth_rate", "growth_every", "growth_spin",
+                                       "growth_steps", "growth_reneighbor", "lost", "max_levels", "extensive"};
+
+static bool is_keyword(const char *s)
+{
+  for (const char *k : KEYWORDS)
+    if (strcmp(s, k) == 0) return true;
+  return false;
 }
 
 static const double FACTOR_TOL = 1e-6;  // relative: D/d_p within this of 1 counts as 1
@@ -175,10 +187,17 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
         error->fix_error(FLERR, this, msg);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "extensive") == 0) {
+      // IDs of fix property/atom that add up over the atoms (checked at init)
+      int n = 0;
+      while (iarg + 1 + n < narg && !is_keyword(arg[iarg + 1 + n])) extensive_.push_back(arg[iarg + 1 + n++]);
+      if (n == 0) error->fix_error(FLERR, this, "keyword 'extensive' needs the ID of one or more fix property/atom");
+      iarg += 1 + n;
     } else {
-      char msg[200];
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: dp, growth, growth_rule, growth_rate, growth_every, growth_spin, growth_steps, growth_reneighbor, lost, max_levels)", arg[iarg]);
-      error->fix_error(FLERR, this, msg);
+      std::string msg = std::string("unknown keyword '") + arg[iarg] + "' (known:";
+      for (const char *k : KEYWORDS) msg += std::string(k == KEYWORDS[0] ? " " : ", ") + k;
+      msg += ")";
+      error->fix_error(FLERR, this, msg.c_str());
     }
   }
   if (!have_dp) error->fix_error(FLERR, this, "keyword 'dp' (primary particle diameter per type) is required");
@@ -258,6 +277,8 @@ void FixMcgFactor::init()
   outlets_.clear();
   for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify))
     if (LIGGGHTS_MCG::MassflowView::deletes(f)) outlets_.push_back(f);
+  inherited_ = LIGGGHTS_MCG::classify_properties(lmp, this, extensive_);
+  log_inherited();
   if (growth_ > 0.0) {
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
@@ -266,6 +287,29 @@ void FixMcgFactor::init()
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
   }
+}
+
+/* where zones create entities, the log says once how each property is inherited (again
+   when that changes between runs) */
+void FixMcgFactor::log_inherited()
+{
+  if (!modify->find_fix_style("mcg/refine", 0) && !modify->find_fix_style("mcg/coarsen", 0)) return;
+  std::string line = "mcg/factor: new entities inherit fix property/atom";
+  const mcg::Inherit kinds[4] = {mcg::Inherit::Intensive, mcg::Inherit::Extensive, mcg::Inherit::State,
+                                 mcg::Inherit::Reset};
+  bool any = false;
+  for (mcg::Inherit k : kinds) {
+    std::string ids;
+    for (const LIGGGHTS_MCG::InheritedProperty &q : inherited_)
+      if (q.rule == k) ids += std::string(" ") + q.fix->id;
+    if (ids.empty()) continue;
+    line += std::string(any ? ";" : "") + " " + mcg::inherit_name(k) + ":" + ids;
+    any = true;
+  }
+  if (!any) line += " (none)";
+  if (line == inherited_logged_) return;
+  inherited_logged_ = line;
+  if (comm->me == 0) mcg_log_line(screen, logfile, line.c_str());
 }
 
 double FixMcgFactor::regular_radius(int i) const

@@ -2,7 +2,7 @@
 
    fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_rule relax|threshold]
                          [growth_rate f] [growth_every N] [growth_spin keep|omega] [growth_steps N] [growth_reneighbor N] [lost warn|error]
-                         [max_levels M]
+                         [max_levels M] [extensive ID1 [ID2 ...]]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
    fix property/atom: ghosts, exchange, restart and dumps come with it). An entity that has
@@ -11,6 +11,8 @@
    same on every rank, and a per-atom level index (local + ghost) for the contact models.
    With 'growth', entities created shrunk by the MCG zones grow back to their regular
    diameter (l dp), by the chosen growth rule (mcg_growth.h, physics/growth.h).
+   At init it decides how entities created by the MCG zones inherit each fix property/atom
+   (physics/inherit.h); 'extensive' names the user's properties that add up over the atoms.
 */
 #ifdef FIX_CLASS
 
@@ -23,6 +25,8 @@ FixStyle(mcg/factor,FixMcgFactor)
 
 #include "fix.h"
 #include "cg_levels.h"
+#include "mcg_entities.h"
+#include <string>
 #include <vector>
 
 namespace LIGGGHTS_MCG {
@@ -65,6 +69,8 @@ class FixMcgFactor : public Fix {
   double min_mass(int type, int lev) const;
   double *factor() const;  // the per-atom factor (the property's storage)
   class FixPropertyAtom *property() const { return fix_factor_; }
+  // every other fix property/atom and how new entities inherit it (decided at init)
+  const std::vector<LIGGGHTS_MCG::InheritedProperty> &inherited() const { return inherited_; }
 
   // the regular (grown) radius of local or ghost atom i
   double regular_radius(int i) const;
@@ -129,6 +135,10 @@ class FixMcgFactor : public Fix {
   double t_run_start_;  // wall time at the run's start
 
   class FixPropertyAtom *fix_factor_;
+  std::vector<std::string> extensive_;  // IDs declared extensive ('extensive')
+  std::vector<LIGGGHTS_MCG::InheritedProperty> inherited_;
+  std::string inherited_logged_;        // the rules last written to the log
+  void log_inherited();
   std::vector<double> dp_;  // per type, index 1..ntypes
   mcg::LevelSet levels_;
   int version_;

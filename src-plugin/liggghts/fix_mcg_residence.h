@@ -8,7 +8,7 @@
    R adds dt to its record, a per-atom property 'mcgRes_ID' of two columns: the mean and the
    mean square of the residence times of the primary particles it represents (see
    src-plugin/physics/residence.h). Refinement children copy it, merged grains take the
-   mass-weighted mean of both columns (what the MCG zones do with every property/atom), which
+   mass-weighted mean of both columns (what the MCG zones do with an intensive property/atom), which
    keeps both moments of the per-primary distribution exact. Dump f_mcgRes_ID[1] and [2] with
    f_cgFactor to rebuild the distribution (scripts/wurster_post.py).
    Global vector: [1] mean residence time per primary so far [s], [2] primaries in the zone

@@ -15,19 +15,92 @@
 #include "fix.h"
 #include "fix_mcg_factor.h"
 #include "fix_property_atom.h"
+#include "fix_scalar_transport_equation.h"
 #include "modify.h"
 
 using namespace LIGGGHTS_MCG;
 
-Entities::Entities(LAMMPS *lmp, FixMcgFactor *factor) : Pointers(lmp), factor_(factor), ncreated_(0)
+namespace {
+
+/* a transport equation's flux and source IDs and whether it has a capacity: protected
+   members, read through pointers to member formed in a derived class (nothing is made) */
+class TransportView : public FixScalarTransportEquation {
+ public:
+  static const char *flux(const FixScalarTransportEquation *f) { return f->*(&TransportView::flux_name); }
+  static const char *source(const FixScalarTransportEquation *f) { return f->*(&TransportView::source_name); }
+  static bool capacity(const FixScalarTransportEquation *f) { return f->*(&TransportView::capacity_flag) != 0; }
+
+ private:
+  TransportView();  // never made
+};
+
+// the values of property p of local atom i, and how many
+inline double *values(FixPropertyAtom *p, int i)
 {
-  // every fix property/atom except the factor itself is inherited
+  return p->size_peratom_cols == 0 ? &p->vector_atom[i] : p->array_atom[i];
+}
+inline int ncols(const FixPropertyAtom *p) { return p->size_peratom_cols == 0 ? 1 : p->size_peratom_cols; }
+
+}  // namespace
+
+std::vector<InheritedProperty> LIGGGHTS_MCG::classify_properties(LAMMPS *lmp, FixMcgFactor *factor,
+                                                                 const std::vector<std::string> &user_extensive)
+{
+  Modify *const modify = lmp->modify;
+  mcg::InheritRules rules = mcg::liggghts_rules();
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *f = modify->fix[k];
+    if (strncmp(f->style, "wall/gran", 9) == 0) {
+      rules.add_wall(f->id);
+    } else if (strcmp(f->style, "massflow/mesh") == 0) {
+      rules.add_massflow(f->id);
+    } else if (strcmp(f->style, "massflow/mesh/sieve") == 0) {
+      rules.add_massflow(f->id);
+      rules.add_sieve(f->id);
+    } else if (strcmp(f->style, "transportequation/scalar") == 0) {
+      const FixScalarTransportEquation *t = static_cast<FixScalarTransportEquation *>(f);
+      rules.add_transport(TransportView::flux(t), TransportView::source(t), TransportView::capacity(t));
+    }
+  }
+  rules.user_extensive = user_extensive;
+
+  char msg[400];
+  for (const std::string &id : user_extensive) {
+    Fix *f = modify->find_fix_id(id.c_str());
+    if (!f) {
+      snprintf(msg, sizeof msg, "keyword 'extensive': there is no fix property/atom with ID '%s'", id.c_str());
+      lmp->error->fix_error(FLERR, factor, msg);
+    }
+    if (strcmp(f->style, "property/atom") != 0) {
+      snprintf(msg, sizeof msg, "keyword 'extensive': '%s' is a fix %s, not a fix property/atom", id.c_str(), f->style);
+      lmp->error->fix_error(FLERR, factor, msg);
+    }
+    if (f == (Fix *)factor->property()) {
+      snprintf(msg, sizeof msg, "keyword 'extensive': '%s' is the CG factor itself", id.c_str());
+      lmp->error->fix_error(FLERR, factor, msg);
+    }
+    if (rules.classify(id, static_cast<FixPropertyAtom *>(f)->get_internal()) == mcg::Inherit::Reset) {
+      snprintf(msg, sizeof msg, "keyword 'extensive': '%s' is LIGGGHTS bookkeeping, which new entities get at its "
+               "default value; it cannot be declared extensive", id.c_str());
+      lmp->error->fix_error(FLERR, factor, msg);
+    }
+  }
+
+  std::vector<InheritedProperty> out;
   for (int k = 0; k < modify->nfix; ++k) {
     Fix *f = modify->fix[k];
     if (strcmp(f->style, "property/atom") != 0) continue;
-    if (f == (Fix *)factor_->property()) continue;
-    props_.push_back(static_cast<FixPropertyAtom *>(f));
+    if (f == (Fix *)factor->property()) continue;
+    FixPropertyAtom *p = static_cast<FixPropertyAtom *>(f);
+    const InheritedProperty q = {p, rules.classify(p->id, p->get_internal())};
+    out.push_back(q);
   }
+  return out;
+}
+
+Entities::Entities(LAMMPS *lmp, FixMcgFactor *factor) :
+  Pointers(lmp), factor_(factor), props_(factor->inherited()), ncreated_(0)
+{
   // create_attribute fixes get their defaults for new atoms (as fix insert does)
   for (int k = 0; k < modify->nfix; ++k)
     if (modify->fix[k]->create_attribute) modify->fix[k]->pre_set_arrays();
@@ -50,21 +123,6 @@ int Entities::new_atom(int from, const double *xin)
   return m;
 }
 
-/* per-atom properties of m: wa * (those of a) + (1 - wa) * (those of b) */
-void Entities::inherit(int m, int a, int b, double wa)
-{
-  const double wb = 1.0 - wa;
-  for (FixPropertyAtom *p : props_) {
-    if (p->size_peratom_cols == 0) {
-      double *v = p->vector_atom;
-      v[m] = wa * v[a] + wb * v[b];
-    } else {
-      double **v = p->array_atom;
-      for (int c = 0; c < p->size_peratom_cols; ++c) v[m][c] = wa * v[a][c] + wb * v[b][c];
-    }
-  }
-}
-
 int Entities::create_from(int p, const double *x, double r, double l, double mass, const double *v,
                           const double *w)
 {
@@ -76,7 +134,12 @@ int Entities::create_from(int p, const double *x, double r, double l, double mas
     atom->omega[m][d] = w[d];
   }
   factor_->factor()[m] = factor_->snap(l);
-  inherit(m, p, p, 1.0);
+  for (const InheritedProperty &q : props_) {
+    const int n = ncols(q.fix);
+    double *const out = values(q.fix, m);
+    if (!q.fix->create_attribute) std::fill(out, out + n, 0.0);  // no default of its own
+    mcg::inherit_child(q.rule, values(q.fix, p), mass, atom->rmass[p], out, n);
+  }
   return m;
 }
 
@@ -93,7 +156,12 @@ int Entities::create_merged(int a, int b, const double *x, double r, double l, c
     atom->omega[m][d] = w[d];
   }
   factor_->factor()[m] = factor_->snap(l);
-  inherit(m, a, b, ma / (ma + mb));
+  for (const InheritedProperty &q : props_) {
+    const int n = ncols(q.fix);
+    double *const out = values(q.fix, m);
+    if (!q.fix->create_attribute) std::fill(out, out + n, 0.0);  // no default of its own
+    mcg::inherit_merged(q.rule, values(q.fix, a), values(q.fix, b), ma, mb, out, n);
+  }
   return m;
 }
 

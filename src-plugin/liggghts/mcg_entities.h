@@ -2,14 +2,18 @@
 
    The one place that touches LIGGGHTS' atom arrays for refinement and coarsening, so that
    every new entity is correct at birth: type, mask (groups), mass, density, radius,
-   velocities, image, factor, every other fix property/atom value inherited (copied from the
-   parent, or the mass-weighted mean of the partners), create_attribute fixes initialised;
-   tags, natoms and the atom map set collectively once all ranks are done. */
+   velocities, image, factor, every other fix property/atom value inherited by its rule
+   (physics/inherit.h: intensive ones copied from the parent or the mass-weighted mean of the
+   partners, extensive ones split by mass or summed, LIGGGHTS' bookkeeping left at its
+   default), create_attribute fixes initialised; tags, natoms and the atom map set
+   collectively once all ranks are done. */
 #ifndef MCG_ENTITIES_H
 #define MCG_ENTITIES_H
 
+#include <string>
 #include <vector>
 #include "pointers.h"
+#include "inherit.h"
 
 namespace LAMMPS_NS {
 class FixMcgFactor;
@@ -20,16 +24,32 @@ namespace LIGGGHTS_MCG {
 
 using namespace LAMMPS_NS;
 
+/* a fix property/atom new entities inherit, and its rule */
+struct InheritedProperty {
+  FixPropertyAtom *fix;
+  mcg::Inherit rule;
+};
+
+/* the rule of every fix property/atom of the run but the factor's own: LIGGGHTS' own IDs
+   (mcg::liggghts_rules() and the IDs its wall/gran, massflow/mesh and transportequation/scalar
+   fixes derive), and the IDs user_extensive declares extensive. Called at fix mcg/factor's
+   init; an ID of user_extensive that names no fix property/atom, or LIGGGHTS bookkeeping, is
+   an error of that fix. */
+std::vector<InheritedProperty> classify_properties(LAMMPS *lmp, FixMcgFactor *factor,
+                                                   const std::vector<std::string> &user_extensive);
+
 class Entities : protected Pointers {
  public:
   Entities(LAMMPS *lmp, FixMcgFactor *factor);
 
   /* a new entity from parent p: position x, start radius r, factor l, mass m, velocity v,
-     angular velocity w; the other properties copied from p. Returns its local index. */
+     angular velocity w; the other properties inherited from p (an extensive one: its share
+     m / m_p). Returns its local index. */
   int create_from(int p, const double *x, double r, double l, double m, const double *v, const double *w);
 
-  /* a new entity from partners a and b (position, image, type of a); properties are the
-     mass-weighted mean of a and b, groups the union. Returns its local index. */
+  /* a new entity from partners a and b (position, image, type of a); properties inherited
+     from a and b (intensive: the mass-weighted mean, extensive: the sum), groups the union.
+     Returns its local index. */
   int create_merged(int a, int b, const double *x, double r, double l, const double *v, const double *w);
 
   /* mark local atom i for deletion (done by finish()) */
@@ -42,10 +62,8 @@ class Entities : protected Pointers {
  private:
   int new_atom(int from, const double *x);
   void assign_tags();
-  void inherit(int m, int a, int b, double wa);
-
   FixMcgFactor *factor_;
-  std::vector<FixPropertyAtom *> props_;
+  const std::vector<InheritedProperty> &props_;  // classified at the factor's init
   std::vector<int> doomed_;
   int ncreated_;
 };
