@@ -4,8 +4,8 @@
 
    Every N steps, entities of the group inside region R whose bundled factor cbrt(2 n) does
    not exceed l pair with their nearest available neighbour of the same factor and type
-   (centre distance at most s regular diameters, default 2), one pair per entity and pass,
-   on each MPI rank separately. A pair becomes one grain of factor cbrt(2 n) at the position
+   (centre distance at most s regular diameters, default 2; the nearest periodic image), one
+   pair per entity and pass, the same pairs on any number of MPI ranks. A pair becomes one grain of factor cbrt(2 n) at the position
    of its lower-tag partner, starting at that partner's diameter, with the summed mass, the
    mass-weighted velocity and w = (w1 + w2) / (2 cbrt 2); fix mcg/factor grows it.
    Entities inside a refinement zone of a lower target are left alone (refinement wins). */
@@ -33,6 +33,7 @@ class FixMcgCoarsen : public FixMcgZone {
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "coarsening"; }
   bool refined_here(int i);
+  std::vector<double> gather(const std::vector<double> &mine, int width, std::vector<int> &from);
 
   double search_;
   std::vector<class FixMcgRefine *> refiners_;

@@ -143,12 +143,45 @@ int Entities::create_from(int p, const double *x, double r, double l, double mas
   return m;
 }
 
+int Entities::record_size() const
+{
+  int n = Record::FIXED;
+  for (const InheritedProperty &q : props_) n += ncols(q.fix);
+  return n;
+}
+
+void Entities::pack_record(int i, double *buf) const
+{
+  buf[0] = atom->rmass[i];
+  for (int d = 0; d < 3; ++d) {
+    buf[1 + d] = atom->v[i][d];
+    buf[4 + d] = atom->omega[i][d];
+  }
+  buf[7] = (double)atom->mask[i];  // an int: exact in a double
+  buf[8] = atom->density_flag ? atom->density[i] : 0.0;
+  double *p = buf + Record::FIXED;
+  for (const InheritedProperty &q : props_) {
+    const int n = ncols(q.fix);
+    std::copy(values(q.fix, i), values(q.fix, i) + n, p);
+    p += n;
+  }
+}
+
 int Entities::create_merged(int a, int b, const double *x, double r, double l, const double *v, const double *w)
 {
-  const double ma = atom->rmass[a], mb = atom->rmass[b];
+  std::vector<double> rec(record_size());
+  pack_record(b, rec.data());
+  return create_merged(a, rec.data(), x, r, l, v, w);
+}
+
+int Entities::create_merged(int a, const double *brec, const double *x, double r, double l, const double *v,
+                            const double *w)
+{
+  const Record B(brec);
+  const double ma = atom->rmass[a], mb = B.mass();
   const int m = new_atom(a, x);
-  atom->mask[m] = atom->mask[a] | atom->mask[b];
-  if (atom->density_flag) atom->density[m] = (ma * atom->density[a] + mb * atom->density[b]) / (ma + mb);
+  atom->mask[m] = atom->mask[a] | B.mask();
+  if (atom->density_flag) atom->density[m] = (ma * atom->density[a] + mb * B.density()) / (ma + mb);
   atom->radius[m] = r;
   atom->rmass[m] = ma + mb;
   for (int d = 0; d < 3; ++d) {
@@ -156,11 +189,13 @@ int Entities::create_merged(int a, int b, const double *x, double r, double l, c
     atom->omega[m][d] = w[d];
   }
   factor_->factor()[m] = factor_->snap(l);
+  const double *pb = brec + Record::FIXED;
   for (const InheritedProperty &q : props_) {
     const int n = ncols(q.fix);
     double *const out = values(q.fix, m);
     if (!q.fix->create_attribute) std::fill(out, out + n, 0.0);  // no default of its own
-    mcg::inherit_merged(q.rule, values(q.fix, a), values(q.fix, b), ma, mb, out, n);
+    mcg::inherit_merged(q.rule, values(q.fix, a), pb, ma, mb, out, n);
+    pb += n;
   }
   return m;
 }

@@ -38,6 +38,21 @@ struct InheritedProperty {
 std::vector<InheritedProperty> classify_properties(LAMMPS *lmp, FixMcgFactor *factor,
                                                    const std::vector<std::string> &user_extensive);
 
+/* read access to a packed entity record (Entities::pack_record) */
+class Record {
+ public:
+  enum { FIXED = 9 };  // mass, v[3], omega[3], mask, density; then the properties
+  explicit Record(const double *r) : r_(r) {}
+  double mass() const { return r_[0]; }
+  const double *v() const { return r_ + 1; }
+  const double *omega() const { return r_ + 4; }
+  int mask() const { return (int)r_[7]; }
+  double density() const { return r_[8]; }
+
+ private:
+  const double *r_;
+};
+
 class Entities : protected Pointers {
  public:
   Entities(LAMMPS *lmp, FixMcgFactor *factor);
@@ -51,6 +66,14 @@ class Entities : protected Pointers {
      from a and b (intensive: the mass-weighted mean, extensive: the sum), groups the union.
      Returns its local index. */
   int create_merged(int a, int b, const double *x, double r, double l, const double *v, const double *w);
+
+  /* the same, partner b given by its record (pack_record(), possibly made on another rank) */
+  int create_merged(int a, const double *brec, const double *x, double r, double l, const double *v, const double *w);
+
+  /* what a merge needs of an entity that may live on another rank: mass, velocity, angular
+     velocity, groups, density and every inherited property, record_size() numbers */
+  int record_size() const;
+  void pack_record(int i, double *buf) const;
 
   /* mark local atom i for deletion (done by finish()) */
   void remove(int i) { doomed_.push_back(i); }

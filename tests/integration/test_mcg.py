@@ -2,6 +2,7 @@
 restart, and the hard cases (stability tests with asserted bounds)."""
 import math
 import os
+import random
 import sys
 import unittest
 
@@ -285,6 +286,67 @@ run 2000
         self.assertEqual(lev.get(round(2 ** (1 / 3), 6)), 1)
         self.assertEqual(a["ncoa"], 1)
         self.assertEqual(a["rep"], 5)
+
+    def bed_one_pass(self, np_):
+        # a loose bed at rest (no gravity, no contacts: positions the same on any rank count),
+        # periodic in x and y, and one coarsening pass over the whole box, which spans the
+        # rank boundaries and the periodic ones
+        lx, ly, lz = 0.02, 0.01, 0.01
+        s = base(lx=lx, ly=ly, lz=lz, boundary="p p f", gravity=False, floor=True, lid=True)
+        if np_ > 1:
+            s = s.replace("region        domain", "processors %d 1 1\nregion        domain" % np_, 1)
+        # the same atoms with the same IDs on any rank count (insert/pack inserts per rank)
+        rng = random.Random(3)
+        pts = []
+        while len(pts) < 300:
+            q = (rng.uniform(0, lx), rng.uniform(0, ly), rng.uniform(0.0006, lz - 0.0006))
+            if all(sum(min(abs(q[d] - p[d]), (lx, ly, 1e9)[d] - abs(q[d] - p[d])) ** 2 for d in range(3)) > (1.05 * DP) ** 2
+                   for p in pts):
+                pts.append(q)
+        s += "".join(single(i + 1, *q, DP) for i, q in enumerate(pts))
+        s += "run 1\n" + STATE.format(tag="before") + """
+region all2 block INF INF INF INF INF INF units box
+fix coarse all mcg/coarsen region all2 target 2 every 10
+run 10
+""" + STATE.format(tag="after")
+        _, out = H.run(s, nprocs=np_)
+        return state(out, "before"), state(out, "after")
+
+    def test_same_pairs_on_any_rank_count(self):
+        b1, a1 = self.bed_one_pass(1)
+        self.assertGreater(a1["ncoa"], 0.2 * b1["n"], "the pass made too few pairs to compare")
+        for np_ in (2, 3):
+            with self.subTest(np=np_):
+                b, a = self.bed_one_pass(np_)
+                self.assertEqual(b["n"], b1["n"])
+                self.assertEqual(a["ncoa"], a1["ncoa"])
+                self.assertEqual(a["n"], a1["n"])
+                self.assertEqual(a["rep"], b["rep"])
+                self.assertLessEqual(abs(a["mass"] - b["mass"]), 1e-14 * b["mass"])
+                for k in range(2):  # at rest, walls only in z: zero before and after along x and y
+                    self.assertLess(abs(a["p"][k]), 1e-15 * b["mass"])
+
+    def test_pair_across_the_periodic_boundary_and_ranks(self):
+        # two entities 1.1 mm apart through the periodic x boundary (18.9 mm inside the box),
+        # moving: on one rank or on two (each on its own), they make one grain with their
+        # momentum
+        s0 = base(lx=0.02, ly=0.01, lz=0.01, boundary="p p f", gravity=False, floor=False)
+        s0 += single(1, 0.0005, 0.005, 0.005, DP, vx=0.1) + single(2, 0.0194, 0.005, 0.005, DP, vy=0.2)
+        s0 += "run 1\n" + STATE.format(tag="before") + """
+region all2 block INF INF INF INF INF INF units box
+fix coarse all mcg/coarsen region all2 target 2 every 10
+run 20
+""" + STATE.format(tag="after")
+        for np_ in (1, 2):
+            with self.subTest(np=np_):
+                s = s0 if np_ == 1 else s0.replace("region        domain", "processors 2 1 1\nregion        domain", 1)
+                _, out = H.run(s, nprocs=np_)
+                b, a = state(out, "before"), state(out, "after")
+                self.assertEqual(a["ncoa"], 1)
+                self.assertEqual(a["n"], 1)
+                self.assertEqual(a["rep"], 2)
+                for k in range(3):
+                    self.assertAlmostEqual(a["p"][k], b["p"][k], delta=1e-15 * MP)
 
     def test_intermediate_factors_mixed_contacts(self):
         # hard case 5: coarsening a settled bed to 2^(2/3) leaves 1, 2^(1/3), 2^(2/3) in contact;

@@ -1,6 +1,7 @@
 // Unit tests of physics/refine_pattern.h, pairing.h and growth.h.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -162,6 +163,64 @@ TEST(Pairing, RandomCloudEachAtMostOnceAndOrderIndependent)
   for (size_t k = 0; k < p.size(); ++k) {
     EXPECT_EQ(c[p[k].first].id, r[p2[k].first].id);
     EXPECT_EQ(c[p[k].second].id, r[p2[k].second].id);
+  }
+}
+
+namespace {
+/* the same greedy rule by brute force, with minimum-image distances along periodic axes */
+std::vector<std::pair<int, int>> pair_brute(const std::vector<Candidate> &c, const PairBox &box)
+{
+  std::vector<int> order(c.size());
+  for (size_t i = 0; i < c.size(); ++i) order[i] = (int)i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return c[a].id < c[b].id; });
+  std::vector<char> taken(c.size(), 0);
+  std::vector<std::pair<int, int>> p;
+  for (int i : order) {
+    if (taken[i]) continue;
+    int best = -1;
+    double bd = 0;
+    for (size_t j = 0; j < c.size(); ++j) {
+      if ((int)j == i || taken[j] || c[j].key != c[i].key) continue;
+      double d2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        double v = c[j].x[d] - c[i].x[d];
+        if (box.periodic[d]) v -= box.len[d] * std::round(v / box.len[d]);
+        d2 += v * v;
+      }
+      const double s = std::min(c[i].search, c[j].search);
+      if (d2 > s * s) continue;
+      if (best < 0 || d2 < bd || (d2 == bd && c[j].id < c[best].id)) best = (int)j, bd = d2;
+    }
+    if (best >= 0) taken[i] = taken[best] = 1, p.push_back({i, best});
+  }
+  return p;
+}
+}  // namespace
+
+TEST(Pairing, PeriodicImagesPairAcrossTheBoundary)
+{
+  // two entities at either end of a periodic x axis of length 10: 0.6 apart through the
+  // boundary, 9.4 without it
+  PairBox box;
+  box.periodic[0] = true;
+  box.lo[0] = 0.0;
+  box.len[0] = 10.0;
+  std::vector<Candidate> c = {{{0.2, 0, 0}, 0, 1.0, 1}, {{9.6, 0, 0}, 0, 1.0, 2}};
+  EXPECT_TRUE(pair_nearest(c).empty());
+  ASSERT_EQ(pair_nearest(c, box).size(), 1u);
+  // a random cloud in a box periodic in x and y (periods 3 and 7 cells of the search radius,
+  // and a period shorter than three cells): the grid gives the brute-force result
+  for (double lx : {3.0, 7.5, 2.0}) {
+    PairBox b;
+    b.periodic[0] = b.periodic[1] = true;
+    b.len[0] = lx;
+    b.len[1] = 7.0;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Candidate> r;
+    for (int i = 0; i < 400; ++i) r.push_back({{u(rng) * lx, u(rng) * 7.0, u(rng) * 4.0}, i % 2, 0.9 + 0.2 * u(rng), 5000 - 3 * i});
+    EXPECT_EQ(pair_nearest(r, b), pair_brute(r, b)) << "period " << lx;
+    EXPECT_EQ(pair_nearest(r), pair_brute(r, PairBox())) << "no periodic axis";
   }
 }
 
