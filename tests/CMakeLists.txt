@@ -43,6 +43,7 @@ mcg_integration_test(mcg.pairing test_mcg Pairing)
 mcg_integration_test(mcg.walls test_mcg Walls)
 mcg_integration_test(mcg.fast_and_timestep test_mcg FastAndTimestep)
 mcg_integration_test(mcg.restart test_mcg Restart)
+mcg_integration_test(mcg.restart_discharge test_mcg RestartDischarge)
 mcg_integration_test(mcg.bad_input test_mcg BadInput)
 
 # the rectangular hopper example (the README's main example), as a smoke test

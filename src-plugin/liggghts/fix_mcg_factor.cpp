@@ -370,6 +370,7 @@ void FixMcgFactor::setup(int)
 {
   tally_step_ = -1;  // atoms may have been deleted or created between runs at the same step
   refresh(true);
+  restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
 }
@@ -635,23 +636,86 @@ void FixMcgFactor::grow_level(int n)
 
 void FixMcgFactor::write_restart(FILE *fp)
 {
+  // called on every rank: the outlets' marks are gathered to rank 0
+  std::vector<double> buf = {5.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
+                             (double)tag_floor_, (double)outlets_.size()};
+  for (FixMassflowMesh *f : outlets_) {
+    const std::vector<int> &mine = LIGGGHTS_MCG::MassflowView::marked(f);
+    int n = (int)mine.size();
+    std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    int total = 0;
+    for (int p = 0; p < comm->nprocs; ++p) {
+      displs[p] = total;
+      total += counts[p];
+    }
+    std::vector<int> all(comm->me == 0 ? std::max(total, 1) : 1);
+    MPI_Gatherv(mine.data(), n, MPI_INT, all.data(), counts.data(), displs.data(), MPI_INT, 0, world);
+    const size_t len = strlen(f->id);
+    buf.push_back((double)len);
+    for (size_t c = 0; c < len; ++c) buf.push_back((double)(unsigned char)f->id[c]);
+    buf.push_back((double)total);
+    for (int k = 0; k < total && comm->me == 0; ++k) buf.push_back((double)all[k]);
+  }
   if (comm->me != 0) return;
-  double buf[5] = {4.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
-                   (double)tag_floor_};
-  int n = 5 * sizeof(double);
+  int n = (int)(buf.size() * sizeof(double));
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(buf, sizeof(double), 5, fp);
+  fwrite(buf.data(), sizeof(double), buf.size(), fp);
 }
 
 void FixMcgFactor::restart(char *buf)
 {
   const double *d = (const double *)buf;
-  if ((int)d[0] >= 2) {
+  const int version = (int)d[0];
+  if (version >= 2) {
     nrefine_ = (bigint)d[1];
     ncoarsen_ = (bigint)d[2];
   }
-  if ((int)d[0] >= 3 && growth_unit_) growth_unit_->set_work(d[3]);
-  if ((int)d[0] >= 4) tag_floor_ = (int)d[4];  // tags of removed entities are not given again
+  if (version >= 3 && growth_unit_) growth_unit_->set_work(d[3]);
+  if (version >= 4) tag_floor_ = (int)d[4];  // tags of removed entities are not given again
+  restart_marks_.clear();
+  if (version >= 5) {
+    const int nout = (int)d[5];
+    size_t k = 6;
+    for (int o = 0; o < nout; ++o) {
+      std::string id;
+      const int len = (int)d[k++];
+      for (int c = 0; c < len; ++c) id += (char)(int)d[k++];
+      const int ntags = (int)d[k++];
+      std::vector<int> tags(ntags);
+      for (int t = 0; t < ntags; ++t) tags[t] = (int)d[k++];
+      restart_marks_.push_back(std::make_pair(id, tags));
+    }
+  }
+}
+
+/* the atoms each deleting outlet had counted but not deleted when the restart file was
+   written: handed back to it (those on this rank), so that it deletes them at its next
+   exchange as the uninterrupted run does. Once, in the first run after read_restart. */
+void FixMcgFactor::restore_marks()
+{
+  if (restart_marks_.empty()) return;
+  for (const auto &m : restart_marks_) {
+    FixMassflowMesh *f = nullptr;
+    for (FixMassflowMesh *o : outlets_)
+      if (m.first == o->id) f = o;
+    if (!f) {
+      if (comm->me == 0 && !m.second.empty()) {
+        char msg[300];
+        snprintf(msg, sizeof msg, "fix mcg/factor: the restart file holds %d atoms counted by outlet '%s' and not yet "
+                 "deleted, but no deleting fix massflow/mesh of that ID is defined: they stay",
+                 (int)m.second.size(), m.first.c_str());
+        error->warning(FLERR, msg);
+      }
+      continue;
+    }
+    std::vector<int> &list = LIGGGHTS_MCG::MassflowView::marked_list(f);
+    for (int tag : m.second) {
+      const int i = atom->map(tag);
+      if (i >= 0 && i < atom->nlocal && std::find(list.begin(), list.end(), tag) == list.end()) list.push_back(tag);
+    }
+  }
+  restart_marks_.clear();
 }
 
 /* ----------------------------------------------------------------------

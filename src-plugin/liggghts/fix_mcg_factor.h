@@ -132,6 +132,10 @@ class FixMcgFactor : public Fix {
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
   double deleted_by_outlets_;  // atoms deleted by fix massflow/mesh so far
+  // atoms a deleting outlet had counted but not yet deleted when the restart file was
+  // written (fix massflow/mesh does not keep them), by the outlet's fix ID: handed back at setup
+  std::vector<std::pair<std::string, std::vector<int>>> restart_marks_;
+  void restore_marks();
   double t_run_start_;  // wall time at the run's start
 
   class FixPropertyAtom *fix_factor_;

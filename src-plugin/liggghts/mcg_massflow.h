@@ -25,6 +25,8 @@ class MassflowView : public LAMMPS_NS::FixMassflowMesh {
   {
     return f->*(&MassflowView::atom_tags_delete_);
   }
+  // the same list, to hand back the marks a restart file kept (FixMcgFactor::setup)
+  static std::vector<int> &marked_list(LAMMPS_NS::FixMassflowMesh *f) { return f->*(&MassflowView::atom_tags_delete_); }
   // particles deleted so far (global)
   static double deleted(const LAMMPS_NS::FixMassflowMesh *f) { return f->*(&MassflowView::nparticles_deleted_); }
 
