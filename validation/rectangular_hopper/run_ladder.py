@@ -84,6 +84,8 @@ VARIANTS = [
     mcg("abl_spin", 0.02, 0.01, False, thr="0.015", label="I omega kept only", seeds=SEEDS[:1],
         grule="threshold", gspin="keep", pattern="touching", lost="warn"),
     # zone-placement study (threshold 0.1 %)
+    mcg("mcg421_z2", 0.04, 0.02, False, seeds=SEEDS),
+    mcg("mcg421_thr15_z2", 0.04, 0.02, False, thr="0.015", label="MCG 4/2/1 relax, cap 1.5% (z2 2 S)", seeds=SEEDS),
     mcg("mcg421_z15", 0.03, 0.015, False),
     mcg("mcg421_z075", 0.015, 0.0075, False),
     mcg("mcg421_z05", 0.01, 0.005, False),
