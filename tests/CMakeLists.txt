@@ -44,6 +44,9 @@ mcg_integration_test(mcg.walls test_mcg Walls)
 mcg_integration_test(mcg.fast_and_timestep test_mcg FastAndTimestep)
 mcg_integration_test(mcg.restart test_mcg Restart)
 mcg_integration_test(mcg.restart_discharge test_mcg RestartDischarge)
+# seeded random scenes (boundaries, beds, factor ladders, zones, growth rules, laws, 1-2 ranks)
+# against the invariants: MCG_FUZZ_SEED, MCG_FUZZ_SCENES, MCG_FUZZ_ONLY select (test_fuzz.py)
+mcg_integration_test(mcg.fuzz test_fuzz Fuzz)
 mcg_integration_test(mcg.bad_input test_mcg BadInput)
 
 # the rectangular hopper example (the README's main example), as a smoke test

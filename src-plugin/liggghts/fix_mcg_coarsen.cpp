@@ -84,7 +84,7 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
     if (!(atom->mask[i] & groupbit) || !wants(i) || marked(i) || !inside(atom->x[i]) || refined_here(i)) continue;
     const double l = factor_->factor()[i];
     const double rec[NC] = {atom->x[i][0], atom->x[i][1], atom->x[i][2],
-                            (double)(factor_->levels().find(l) * (ntypes + 1) + atom->type[i]),
+                            (double)mcg::pairing_key(l, atom->type[i], ntypes),
                             search_ * l * factor_->primary_diameter(atom->type[i]), (double)atom->tag[i]};
     mine.insert(mine.end(), rec, rec + NC);
     local_of.push_back(i);
@@ -98,7 +98,7 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
     const double *r = &all[(size_t)NC * k];
     mcg::Candidate &c = cand[k];
     for (int d = 0; d < 3; ++d) c.x[d] = r[d];
-    c.key = (int)r[3];
+    c.key = (long long)r[3];
     c.search = r[4];
     c.id = (long)r[5];
   }

@@ -23,10 +23,18 @@ namespace mcg {
 
 struct Candidate {
   double x[3];
-  int key;
+  long long key;  // equal keys pair: see pairing_key()
   double search;  // largest centre distance of a partner
   long id;
 };
+
+/* the key of an entity of factor l and atom type: equal for the same factor (to the 6 digits
+   the factors carry) and type, different otherwise, whether or not the factor is a level
+   already known to the run (a zone earlier in the same step may have just made it) */
+inline long long pairing_key(double l, int type, int ntypes)
+{
+  return std::llround(l * 1e6) * (long long)(ntypes + 1) + type;
+}
 
 /* the box, for periodic images: along a periodic axis, distances are minimum-image ones */
 struct PairBox {

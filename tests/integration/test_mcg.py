@@ -348,6 +348,31 @@ run 20
                 for k in range(3):
                     self.assertAlmostEqual(a["p"][k], b["p"][k], delta=1e-15 * MP)
 
+    def test_factors_made_in_the_same_step_do_not_pair(self):
+        # two coarsening zones checked at the same step: the first makes grains of factors the
+        # run has not seen yet (1 -> 2^(1/3), 2^(2/3) -> 2); the second must not pair them with
+        # each other (they differ in factor), whether or not they are known levels yet
+        s = base(lx=0.02, ly=0.02, lz=0.02, boundary="p p p", gravity=False, floor=False, growth=0.001)
+        s += single(1, 0.0100, 0.010, 0.010, DP) + single(2, 0.0112, 0.010, 0.010, DP)
+        s += single(3, 0.0100, 0.0125, 0.010, 2 ** (2 / 3) * DP) + single(4, 0.01175, 0.0125, 0.010, 2 ** (2 / 3) * DP)
+        s += """
+region all2 block INF INF INF INF INF INF units box
+fix c1 all mcg/coarsen region all2 target {t} every 10
+fix c2 all mcg/coarsen region all2 target {t} every 10
+run 12
+variable mr atom mass/({rho}*PI/6*(f_cgFactor*{dp})^3)
+compute mrmin all reduce min v_mr
+compute mrmax all reduce max v_mr
+fix mr all ave/time 1 1 1 c_mrmin c_mrmax file mr.txt
+""".format(t=4 ** (2 / 3), rho=RHO, dp=DP) + LEVELS.format(tag="lev") + STATE.format(tag="after")
+        wd, out = H.run(s)
+        a = state(out, "after")
+        self.assertEqual(a["rep"], 1 + 1 + 4 + 4)
+        self.assertEqual(levels_of(out, "lev"), {round(2 ** (1 / 3), 6): 1, 2.0: 1})
+        mr = H.read_table(os.path.join(wd, "mr.txt"))[-1]
+        self.assertAlmostEqual(mr[1], 1.0, delta=1e-9)  # every mass the regular mass of its factor
+        self.assertAlmostEqual(mr[2], 1.0, delta=1e-9)
+
     def test_intermediate_factors_mixed_contacts(self):
         # hard case 5: coarsening a settled bed to 2^(2/3) leaves 1, 2^(1/3), 2^(2/3) in contact;
         # refining grains of factor 2^(5/3) (n = 32) to 1 goes through 8 x n = 4, then 4 x n = 1

@@ -197,6 +197,19 @@ std::vector<std::pair<int, int>> pair_brute(const std::vector<Candidate> &c, con
 }
 }  // namespace
 
+TEST(Pairing, KeysSeparateFactorsAndTypesKnownOrNot)
+{
+  const double c2 = std::cbrt(2.0), c4 = std::cbrt(4.0);
+  EXPECT_NE(pairing_key(1.0, 1, 2), pairing_key(c2, 1, 2));
+  EXPECT_NE(pairing_key(c2, 1, 2), pairing_key(c4, 1, 2));
+  EXPECT_NE(pairing_key(c4, 1, 2), pairing_key(2.0, 1, 2));
+  EXPECT_NE(pairing_key(2.0, 1, 2), pairing_key(2.0, 2, 2));
+  EXPECT_NE(pairing_key(3.0, 1, 2), pairing_key(std::cbrt(32.0), 1, 2));  // off the ladder too
+  EXPECT_EQ(pairing_key(c2, 1, 2), pairing_key(1.259921, 1, 2));  // factors carry 6 digits
+  EXPECT_EQ(pairing_key(16.0, 60, 60), pairing_key(16.0, 60, 60));
+  EXPECT_GT(pairing_key(32.0, 99, 99), 0);
+}
+
 TEST(Pairing, PeriodicImagesPairAcrossTheBoundary)
 {
   // two entities at either end of a periodic x axis of length 10: 0.6 apart through the
