@@ -18,24 +18,29 @@
 
 using namespace LAMMPS_NS;
 
+/* the value of keyword arg[iarg], one of two words: true for the second; anything else is an
+   error naming the keyword, both words and what was given */
+bool FixMcgRefine::second_of(char **arg, int narg, int iarg, const char *first, const char *second)
+{
+  const char *v = iarg + 1 < narg ? arg[iarg + 1] : "";
+  if (strcmp(v, first) && strcmp(v, second)) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "keyword '%s' expects '%s' or '%s', got '%s'", arg[iarg], first, second, v);
+    error->fix_error(FLERR, this, msg);
+  }
+  return strcmp(v, second) == 0;
+}
+
 FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false), random_(false), seed_(0)
 {
   char msg[200];
   int iarg = iarg_;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "pattern") == 0) {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "paper") && strcmp(arg[iarg + 1], "touching"))) {
-        snprintf(msg, sizeof msg, "keyword 'pattern' expects 'paper' or 'touching', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
-        error->fix_error(FLERR, this, msg);
-      }
-      touching_ = strcmp(arg[iarg + 1], "touching") == 0;
+      touching_ = second_of(arg, narg, iarg, "paper", "touching");
       iarg += 2;
     } else if (strcmp(arg[iarg], "orient") == 0) {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "axes") && strcmp(arg[iarg + 1], "random"))) {
-        snprintf(msg, sizeof msg, "keyword 'orient' expects 'axes' or 'random', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
-        error->fix_error(FLERR, this, msg);
-      }
-      random_ = strcmp(arg[iarg + 1], "random") == 0;
+      random_ = second_of(arg, narg, iarg, "axes", "random");
       iarg += 2;
     } else if (strcmp(arg[iarg], "seed") == 0) {
       if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'seed' expects a positive integer");

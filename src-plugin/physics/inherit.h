@@ -139,22 +139,13 @@ inline InheritRules liggghts_rules()
   r.reset_prefix.push_back("n_neighs_mesh_");
   // fix insert/stream: the insertion path of an atom still being inserted (a copy would move
   // every child along its parent's path), and the template it was inserted from
-  r.reset.push_back("release_fix_insert_stream");
-  r.reset.push_back("insertion_template_");
-  // contactproperty/atom: neighbours per atom, counted every step
-  r.reset.push_back("nneighs_full");
+  // contactproperty/atom: neighbours per atom, counted every step;
   // fix heat/gran and heat/gran/conduction: contact data, zeroed and summed every step
-  r.reset.push_back("directionalHeatFlux");
-  r.reset.push_back("contactAreaConduction");
-  r.reset.push_back("nContactsConduction");
-  r.reset.push_back("wallHeattransferCoeff");
-  r.reset.push_back("wallTemp");
+  r.reset = {"release_fix_insert_stream", "insertion_template_", "nneighs_full", "directionalHeatFlux",
+             "contactAreaConduction", "nContactsConduction", "wallHeattransferCoeff", "wallTemp"};
   // CFD coupling (fix cfd/coupling/force, cfd/coupling/convection): force, torque and heat
   // flux per particle, held between two couplings
-  r.extensive.push_back("dragforce");
-  r.extensive.push_back("hdtorque");
-  r.extensive.push_back("convectiveHeatFlux");
-  r.extensive.push_back("radiativeHeatFlux");
+  r.extensive = {"dragforce", "hdtorque", "convectiveHeatFlux", "radiativeHeatFlux"};
   return r;
 }
 
