@@ -65,6 +65,10 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
+# load balance: cut planes that follow the entities (fix mcg/balance)
+mcg_integration_test(balance.gas test_balance Gas)
+mcg_integration_test(balance.discharge test_balance Discharge)
+mcg_integration_test(balance.bad_input test_balance BadInput)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)
