@@ -38,7 +38,7 @@ SIZES = {
              "--tube-outer", "0.024", "--tube-length", "0.08", "--plate-zones", "0.010:11,0.014:0.9,0.025:0.45",
              "--fill", "0.045", "--refine-zone", "0.036", "0.045", "--count-height", "0.04",
              "--spray-length", "0.03", "--cell", "0.0036"],
-    # the reduced case: about 35k particles
+    # the reduced case: about 35k particles
     "small": ["--vessel-diameter", "0.08", "--vessel-height", "0.25", "--tube-inner", "0.030",
               "--tube-outer", "0.034", "--tube-length", "0.12", "--plate-zones", "0.015:11,0.021:0.9,0.04:0.45",
               "--fill", "0.05", "--refine-zone", "0.08", "0.05", "--count-height", "0.06"],

@@ -5,7 +5,7 @@
  *   eps <= 0.8 (Ergun):   beta = 150 (1-eps)^2 mu / (eps d^2) + 1.75 (1-eps) rho |u - v| / d
  *   eps >  0.8 (Wen-Yu):  beta = 3/4 Cd eps (1-eps) rho |u - v| / d * eps^-2.65
  *   Cd = 24/Re (1 + 0.15 Re^0.687) for Re <= 1000, 0.44 above;  Re = eps rho d |u - v| / mu
- * Drag on one particle of volume V (eq. 6 as NOTES.md reads it):  F = V beta / (1-eps) (u - v).
+ * Drag on one particle of volume V (eq. 6 of the paper, read in the CFDEM form):  F = V beta / (1-eps) (u - v).
  * Volume-based CG scaling (eq. 18-20): beta is evaluated with the primary diameter d_p and the
  * grain's velocity, and the grain's force is l^3 times the primary particle's, i.e. the same
  * expression with the grain's regular volume V_g = l^3 V_p.

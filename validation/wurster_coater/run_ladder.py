@@ -4,14 +4,14 @@
   run_ladder.py run [--only NAME ...] [--jobs 2] [--tend T --tw0 T0 --tw1 T1] [--size tiny|small]
   run_ladder.py collect [--size S]  results.csv + figures from the runs that have finished
   run_ladder.py adopt [--revision R]   record runs that finished after their driver was stopped
-  run_ladder.py pack [--size S]     archive the runs for the next session (see below)
+  run_ladder.py pack [--size S]     archive the runs to continue them on a fresh checkout (see below)
 
 Folders: tiny in runs/<name>/, its results here; other sizes in runs/<size>/<name>/, their
 results in <size>/. A run that has a case folder but no run.json (its driver was stopped, or the
-session ended) is continued from its last checkpoint (scripts/run_wurster.py --continue), not
+machine went away) is continued from its last checkpoint (scripts/run_wurster.py --continue), not
 started again.
 
-Across sessions (each starts from a fresh checkout, where runs/ is not kept): `pack` writes
+On a fresh checkout, where runs/ is not kept: `pack` writes
 <size>/runs/<name>.tar.xz, committed, for every run folder: for a finished run the files its
 analysis reads (series, residence dumps, the last snapshot, the solver log, run.json); for an
 unfinished one in addition its case and its latest checkpoint (OpenFOAM fields + LIGGGHTS
@@ -223,7 +223,7 @@ def cmd_run(a):
             text = p.stdout.read().decode(errors="replace")
             segments = continuation_walls(out)
             if segments:  # a continued run: the solver's clock over all its segments (a segment
-                # stopped from outside, at a session's end, is not in continuations.txt)
+                # stopped from outside, when the machine went away, is not in continuations.txt)
                 wall = WP.solver_cpu(os.path.join(out, "log.mcgDEMFoam"), clock="ClockTime")
             cmd = variant_command(v, a, out)
             meta = dict(name=v.name, wall_s=wall, rc=p.returncode, revision=rev, segments=len(segments) or 1,

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Parallel efficiency of the examples: each case at -np 1 and -np 2 in one invocation.
+
+  scripts/bench/scaling.py [--cases rect,rect_zstack,conical,wurster] [--tend T] [--reps N]
+
+Cases (all MCG, small size unless said, a shortened discharge so that a run takes minutes):
+  rect         rectangular hopper MCG 4/2/1, the example's processor grid (* 1 1)
+  rect_zstack  the same with ranks stacked in z (LIGGGHTS' own choice for this box), without
+               and with fix mcg/balance (the balancer must recover what the grid loses)
+  conical      conical hopper MCG 8/4/2 (* * 1)
+  wurster      Wurster coater `tiny`, MCG 4/2/1, DEM-CFD (mcgDEMFoam; needs the CFD build)
+
+Prints, per case, the wall time of the whole run (set-up, filling, settling and discharge,
+as a user waits for it) at 1 and 2 ranks, the speed-up and the efficiency speed-up / 2; for
+the LIGGGHTS cases also the loop time of the discharge alone. Repetitions are interleaved
+(1, 2, 1, 2, ...) and the medians compared. The machine is named in the first line.
+"""
+import argparse
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from bench import machine  # noqa: E402
+
+
+def mpirun(np_):
+    return [] if np_ == 1 else ["mpirun", "--allow-run-as-root", "-np", str(np_)]
+
+
+def liggghts_case(example, extra):
+    def run(np_, tend):
+        binary = os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts"))
+        ex = os.path.join(ROOT, "examples", example)
+        inp = [f for f in os.listdir(ex) if f.startswith("in.")][0]
+        wd = tempfile.mkdtemp(prefix="mcgscale-")  # the output; the run starts in the example's folder
+        out = os.path.join(wd, "out")
+        os.makedirs(out)
+        cmd = mpirun(np_) + [binary, "-in", inp, "-echo", "none", "-log", os.path.join(out, "log.liggghts"),
+                             "-var", "size", "small", "-var", "out", out, "-var", "tend", str(tend)] + extra
+        t0 = time.time()
+        p = subprocess.run(cmd, cwd=ex, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        wall = time.time() - t0
+        log = p.stdout.decode(errors="replace")
+        loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log)
+        if p.returncode != 0 or not loops:
+            sys.exit("scaling: %s failed at -np %d:\n%s" % (example, np_, log[-3000:]))
+        bal = re.findall(r"fix mcg/balance \S+ step \d+: imbalance ([0-9.]+) -> ([0-9.]+)", log)
+        shutil.rmtree(wd, ignore_errors=True)
+        return wall, float(loops[-1][0]), len(bal)
+    return run
+
+
+def wurster_case():
+    def run(np_, tend):
+        wd = tempfile.mkdtemp(prefix="mcgscale-w-")
+        cmd = [sys.executable, os.path.join(ROOT, "scripts", "run_wurster.py"), "--size", "tiny", "--mode", "mcg",
+               "--l", "4", "--lmid", "2", "--lmin", "1", "--tsettle", "0.1", "--tend", str(tend), "--tw0", "0",
+               "--tw1", str(tend), "--np", str(np_), "--out", os.path.join(wd, "case")]
+        t0 = time.time()
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        wall = time.time() - t0
+        if p.returncode != 0:
+            sys.exit("scaling: wurster failed at -np %d:\n%s" % (np_, p.stdout.decode(errors="replace")[-3000:]))
+        shutil.rmtree(wd, ignore_errors=True)
+        return wall, float("nan"), 0
+    return run
+
+
+CASES = {
+    "rect": ("rectangular hopper MCG 4/2/1, grid * 1 1", liggghts_case("rectangular_hopper", [])),
+    "rect_zstack": ("rectangular hopper MCG 4/2/1, grid 1 1 *",
+                    liggghts_case("rectangular_hopper", ["-var", "px", "1", "-var", "pz", "*"])),
+    "rect_zstack_bal": ("rectangular hopper MCG 4/2/1, grid 1 1 * + fix mcg/balance",
+                        liggghts_case("rectangular_hopper", ["-var", "px", "1", "-var", "pz", "*", "-var", "balance", "1"])),
+    "conical": ("conical hopper MCG 8/4/2, grid * * 1", liggghts_case("conical_hopper", [])),
+    "wurster": ("Wurster tiny MCG 4/2/1 (DEM-CFD)", wurster_case()),
+}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", default="rect,rect_zstack,rect_zstack_bal,conical,wurster")
+    ap.add_argument("--tend", type=float, default=0.1, help="discharge (hoppers) / fluid time (Wurster) [s]")
+    ap.add_argument("--reps", type=int, default=1)
+    a = ap.parse_args()
+    names = a.cases.split(",")
+    for n in names:
+        if n not in CASES:
+            ap.error("unknown case '%s' (known: %s)" % (n, ", ".join(CASES)))
+    print("machine: %s" % machine(), flush=True)
+    print("%-58s %9s %9s %8s %6s %12s %12s %5s" % ("case", "wall np1", "wall np2", "speedup", "eff",
+                                                  "loop np1 [s]", "loop np2 [s]", "bal"), flush=True)
+    for n in names:
+        label, run = CASES[n]
+        res = {1: [], 2: []}
+        for _ in range(a.reps):
+            for np_ in (1, 2):
+                res[np_].append(run(np_, a.tend))
+        w1 = statistics.median(r[0] for r in res[1])
+        w2 = statistics.median(r[0] for r in res[2])
+        l1 = statistics.median(r[1] for r in res[1])
+        l2 = statistics.median(r[1] for r in res[2])
+        print("%-58s %9.1f %9.1f %8.2f %5.0f%% %12.1f %12.1f %5d" % (label, w1, w2, w1 / w2, 50 * w1 / w2, l1, l2,
+                                                                   res[2][-1][2]), flush=True)
+
+
+if __name__ == "__main__":
+    main()
