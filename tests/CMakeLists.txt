@@ -65,6 +65,8 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
+# the README's quick-start input, run as written
+mcg_integration_test(example.readme_quickstart test_readme QuickStart)
 # load balance: cut planes that follow the entities (fix mcg/balance)
 mcg_integration_test(balance.gas test_balance Gas)
 mcg_integration_test(balance.discharge test_balance Discharge)
