@@ -55,6 +55,13 @@ mcg_prepare_liggghts_tree(LIGGGHTS_SRC)   # sets LIGGGHTS_SRC to the private, pa
 # ---------------------------------------------------------------- LIGGGHTS + plugin
 file(GLOB LIGGGHTS_SOURCES CONFIGURE_DEPENDS "${LIGGGHTS_SRC}/*.cpp")
 list(REMOVE_ITEM LIGGGHTS_SOURCES "${LIGGGHTS_SRC}/main.cpp")
+# the plugin's own sources are compiled from src-plugin/liggghts/ (their copies in the tree
+# only feed LIGGGHTS' style registries), with warnings on; LIGGGHTS' core keeps its -w
+file(GLOB MCG_PLUGIN_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src-plugin/liggghts/*.cpp")
+foreach(f ${MCG_PLUGIN_SOURCES})
+  get_filename_component(n "${f}" NAME)
+  list(REMOVE_ITEM LIGGGHTS_SOURCES "${LIGGGHTS_SRC}/${n}")
+endforeach()
 
 add_library(liggghts_obj OBJECT ${LIGGGHTS_SOURCES})
 target_include_directories(liggghts_obj PUBLIC "${LIGGGHTS_SRC}" "${CMAKE_SOURCE_DIR}/src-plugin/physics")
@@ -63,13 +70,25 @@ target_compile_options(liggghts_obj PRIVATE -w)
 target_link_libraries(liggghts_obj PUBLIC MPI::MPI_C)
 set_target_properties(liggghts_obj PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
 
-add_library(liggghts_shared SHARED $<TARGET_OBJECTS:liggghts_obj>)
+# LIGGGHTS' headers as system headers: their warnings are not the plugin's. MCG_WERROR=ON
+# (CI) turns a warning in plugin code into an error.
+option(MCG_WERROR "treat warnings in the plugin's sources as errors" OFF)
+add_library(mcg_plugin_obj OBJECT ${MCG_PLUGIN_SOURCES})
+target_include_directories(mcg_plugin_obj PRIVATE "${CMAKE_SOURCE_DIR}/src-plugin/liggghts"
+                           "${CMAKE_SOURCE_DIR}/src-plugin/physics")
+target_include_directories(mcg_plugin_obj SYSTEM PRIVATE "${LIGGGHTS_SRC}")
+target_compile_definitions(mcg_plugin_obj PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX LAMMPS_GZIP)
+target_compile_options(mcg_plugin_obj PRIVATE -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
+target_link_libraries(mcg_plugin_obj PUBLIC MPI::MPI_C)
+set_target_properties(mcg_plugin_obj PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
+
+add_library(liggghts_shared SHARED $<TARGET_OBJECTS:liggghts_obj> $<TARGET_OBJECTS:mcg_plugin_obj>)
 target_link_libraries(liggghts_shared PUBLIC MPI::MPI_C)
 target_include_directories(liggghts_shared PUBLIC "${LIGGGHTS_SRC}" "${CMAKE_SOURCE_DIR}/src-plugin/physics")
 target_compile_definitions(liggghts_shared PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 set_target_properties(liggghts_shared PROPERTIES OUTPUT_NAME liggghts_mcg)
 
-add_executable(liggghts "${LIGGGHTS_SRC}/main.cpp" $<TARGET_OBJECTS:liggghts_obj>)
+add_executable(liggghts "${LIGGGHTS_SRC}/main.cpp" $<TARGET_OBJECTS:liggghts_obj> $<TARGET_OBJECTS:mcg_plugin_obj>)
 target_include_directories(liggghts PRIVATE "${LIGGGHTS_SRC}")
 target_compile_definitions(liggghts PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 target_compile_options(liggghts PRIVATE -w)

@@ -42,7 +42,9 @@ set(OF_OPTS -m64 -ftemplate-depth-100 -Wno-old-style-cast -Wno-unused-parameter 
 
 # the bridge: the only file that sees LIGGGHTS' headers
 add_library(mcg_cfd_bridge OBJECT coupling/liggghts_bridge.cpp)
-target_include_directories(mcg_cfd_bridge PRIVATE "${LIGGGHTS_SRC}" "${CMAKE_SOURCE_DIR}/src-plugin/liggghts")
+target_include_directories(mcg_cfd_bridge PRIVATE "${CMAKE_SOURCE_DIR}/src-plugin/liggghts")
+target_include_directories(mcg_cfd_bridge SYSTEM PRIVATE "${LIGGGHTS_SRC}")
+target_compile_options(mcg_cfd_bridge PRIVATE -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
 target_compile_definitions(mcg_cfd_bridge PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 target_link_libraries(mcg_cfd_bridge PRIVATE MPI::MPI_C)
 set_target_properties(mcg_cfd_bridge PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
@@ -55,9 +57,10 @@ add_executable(mcgDEMFoam
   $<TARGET_OBJECTS:mcg_cfd_bridge>)
 set_source_files_properties(solver/mcgDEMFoam.C coupling/particleCoupling.C coupling/voidFractionModel.C
                             coupling/dragModel.C PROPERTIES LANGUAGE CXX)
-target_include_directories(mcgDEMFoam PRIVATE solver coupling "${CMAKE_SOURCE_DIR}/src-plugin/physics" ${OF_INCLUDES})
+target_include_directories(mcgDEMFoam PRIVATE solver coupling "${CMAKE_SOURCE_DIR}/src-plugin/physics")
+target_include_directories(mcgDEMFoam SYSTEM PRIVATE ${OF_INCLUDES})  # OpenFOAM's warnings are not ours
 target_compile_definitions(mcgDEMFoam PRIVATE ${OF_DEFS})
-target_compile_options(mcgDEMFoam PRIVATE ${OF_OPTS})
+target_compile_options(mcgDEMFoam PRIVATE ${OF_OPTS} -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
 set_target_properties(mcgDEMFoam PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
                       BUILD_RPATH "${CMAKE_BINARY_DIR};${OF_LIBDIR};${OF_LIBDIR}/openmpi-system")
