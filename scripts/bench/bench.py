@@ -3,6 +3,8 @@
 
   scripts/bench/bench.py build   Debian's /usr/bin/liggghts vs the project's build (stock input)
   scripts/bench/bench.py model   stock hooke/stiffness+history+cdt vs hooke/cg (l = 1), project build
+  scripts/bench/bench.py levels  stock hooke/stiffness+history+cdt vs hooke/cg with four factor levels
+                                 present (1, 2, 4, 8 on the same spheres: mixed-factor table lookups)
   scripts/bench/bench.py mcg     hooke/cg vs hooke/cg + MCG growth + empty refinement/coarsening zones
   scripts/bench/bench.py growth  a settled bed refined from factor 2 toward 1 while timed: growth rule
                                  threshold vs relax, with the share of the run spent in growth
@@ -58,7 +60,7 @@ def machine():
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["build", "model", "mcg", "growth"])
+    ap.add_argument("what", choices=["build", "model", "levels", "mcg", "growth"])
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--nsteps", type=int, default=4000)
     ap.add_argument("--lx", type=float, default=0.03)
@@ -69,6 +71,8 @@ def main():
         cases = [("debian /usr/bin/liggghts", "/usr/bin/liggghts", "stock"), ("project build", args.bin, "stock")]
     elif args.what == "model":
         cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg l=1", args.bin, "cg")]
+    elif args.what == "levels":
+        cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg 4 levels", args.bin, "cg", ("-var", "levels", "1"))]
     elif args.what == "mcg":
         cases = [("hooke/cg l=1", args.bin, "cg"), ("hooke/cg + idle MCG", args.bin, "mcgempty")]
     else:

@@ -48,8 +48,7 @@ void FixMcgCoarsen::init()
   FixMcgZone::init();
   refiners_.clear();
   for (int k = 0; k < modify->nfix; ++k)
-    if (strcmp(modify->fix[k]->style, "mcg/refine") == 0)
-      refiners_.push_back(static_cast<FixMcgRefine *>(modify->fix[k]));
+    if (FixMcgRefine *r = dynamic_cast<FixMcgRefine *>(modify->fix[k])) refiners_.push_back(r);
 }
 
 bool FixMcgCoarsen::wants(int i) const

@@ -32,6 +32,7 @@ class FixMcgCoarsen : public FixMcgZone {
   bool wants(int i) const;
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "coarsening"; }
+  FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Coarsen; }
   bool refined_here(int i);
   std::vector<double> gather(const std::vector<double> &mine, int width, std::vector<int> &from);
 

@@ -312,21 +312,15 @@ void FixMcgFactor::log_inherited()
   if (comm->me == 0) mcg_log_line(screen, logfile, line.c_str());
 }
 
-double FixMcgFactor::regular_radius(int i) const
-{
-  return 0.5 * fix_factor_->vector_atom[i] * dp_[atom->type[i]];
-}
-
 double FixMcgFactor::snap(double l) const
 {
   const int k = levels_.find(l);
   return k >= 0 ? levels_.factor(k) : l;
 }
 
-void FixMcgFactor::count_operations(const char *what, bigint n)
+void FixMcgFactor::count_operations(ZoneOp op, bigint n)
 {
-  if (what[0] == 'r') nrefine_ += n;
-  else ncoarsen_ += n;
+  (op == ZoneOp::Refine ? nrefine_ : ncoarsen_) += n;
 }
 
 /* ----------------------------------------------------------------------

@@ -23,7 +23,9 @@ FixStyle(mcg/factor,FixMcgFactor)
 #ifndef LMP_FIX_MCG_FACTOR_H
 #define LMP_FIX_MCG_FACTOR_H
 
+#include "atom.h"
 #include "fix.h"
+#include "fix_property_atom.h"
 #include "cg_levels.h"
 #include "mcg_entities.h"
 #include <string>
@@ -72,8 +74,8 @@ class FixMcgFactor : public Fix {
   // every other fix property/atom and how new entities inherit it (decided at init)
   const std::vector<LIGGGHTS_MCG::InheritedProperty> &inherited() const { return inherited_; }
 
-  // the regular (grown) radius of local or ghost atom i
-  double regular_radius(int i) const;
+  // the regular (grown) radius of local or ghost atom i (inline: growth asks it per neighbour)
+  double regular_radius(int i) const { return 0.5 * fix_factor_->vector_atom[i] * dp_[atom->type[i]]; }
   // a known level value within the tolerance of l, or l itself
   double snap(double l) const;
 
@@ -93,7 +95,8 @@ class FixMcgFactor : public Fix {
   int tag_floor() const { return tag_floor_; }
   void set_tag_floor(int t) { tag_floor_ = t; }
   // zone fixes report what they did (global counts)
-  void count_operations(const char *what, bigint n);
+  enum class ZoneOp { Refine, Coarsen };
+  void count_operations(ZoneOp op, bigint n);
   // the MCG fixes report the net change of the atom count they made (global, collective)
   void count_entities(bigint net) { created_ += net; }
 

@@ -32,6 +32,7 @@ class FixMcgRefine : public FixMcgZone {
   bool wants(int i) const;
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "refinement"; }
+  FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Refine; }
 
  private:
   bool second_of(char **arg, int narg, int iarg, const char *first, const char *second);

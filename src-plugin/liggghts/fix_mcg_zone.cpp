@@ -175,7 +175,7 @@ void FixMcgZone::pre_exchange()
   MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   ndone_ += all;
   ndone_run_ += all;
-  factor_->count_operations(what(), all);
+  factor_->count_operations(op(), all);
   t_zone_ += MPI_Wtime() - t0;
 }
 

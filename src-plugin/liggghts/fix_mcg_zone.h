@@ -12,6 +12,7 @@
 #define LMP_FIX_MCG_ZONE_H
 
 #include "fix.h"
+#include "fix_mcg_factor.h"
 #include <vector>
 
 namespace LIGGGHTS_MCG {
@@ -44,7 +45,8 @@ class FixMcgZone : public Fix {
   virtual bool wants(int i) const = 0;
   // change the candidates of this rank; returns the number of operations done locally
   virtual int apply(LIGGGHTS_MCG::Entities &e) = 0;
-  virtual const char *what() const = 0;  // "refinement" / "coarsening"
+  virtual const char *what() const = 0;  // "refinement" / "coarsening" (messages)
+  virtual FixMcgFactor::ZoneOp op() const = 0;
 
   void check_levels();  // every present factor can reach the target (error otherwise)
   // local atoms an outlet (fix massflow/mesh delete_atoms yes) has marked for deletion at

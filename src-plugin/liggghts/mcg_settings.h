@@ -24,11 +24,7 @@ inline void register_scaling(Settings &s, mcg::Scaling &target)
   const std::string name("scaling");
   if (m.find(name) == m.end()) {
     EnumSetting<mcg::Scaling> *e = new EnumSetting<mcg::Scaling>(name);
-    e->addOption("off", mcg::Scaling::Off);
-    e->addOption("l2", mcg::Scaling::L2);
-    e->addOption("l3", mcg::Scaling::L3);
-    e->addOption("sds", mcg::Scaling::SDS);
-    e->addOption("sds-fric", mcg::Scaling::SDSFric);
+    for (const mcg::ScalingLaw &k : mcg::SCALING_LAWS) e->addOption(k.name, k.law);
     e->setDefault("off");
     m[name] = e;
   }

@@ -38,26 +38,31 @@ enum class Mixing { Restitution = 0, Params };
    (e_p 0.8, l 32: 1e-41), and zeta(0) is 0/0 */
 constexpr double E_MIN = 1e-6;
 
+/* the one list of the scaling laws and their keywords: the parser, the names in messages,
+   the contact models' 'scaling' setting and the tests all iterate it */
+struct ScalingLaw {
+  Scaling law;
+  const char *name;
+};
+constexpr ScalingLaw SCALING_LAWS[] = {
+    {Scaling::Off, "off"}, {Scaling::L2, "l2"}, {Scaling::L3, "l3"}, {Scaling::SDS, "sds"}, {Scaling::SDSFric, "sds-fric"}};
+constexpr int N_SCALING_LAWS = sizeof(SCALING_LAWS) / sizeof(SCALING_LAWS[0]);
+
 inline bool parse_scaling(const char *name, Scaling &s)
 {
   if (!name) return false;
-  if (!std::strcmp(name, "off")) { s = Scaling::Off; return true; }
-  if (!std::strcmp(name, "l2")) { s = Scaling::L2; return true; }
-  if (!std::strcmp(name, "l3")) { s = Scaling::L3; return true; }
-  if (!std::strcmp(name, "sds")) { s = Scaling::SDS; return true; }
-  if (!std::strcmp(name, "sds-fric")) { s = Scaling::SDSFric; return true; }
+  for (const ScalingLaw &k : SCALING_LAWS)
+    if (!std::strcmp(name, k.name)) {
+      s = k.law;
+      return true;
+    }
   return false;
 }
 
 inline const char *scaling_name(Scaling s)
 {
-  switch (s) {
-    case Scaling::Off: return "off";
-    case Scaling::L2: return "l2";
-    case Scaling::L3: return "l3";
-    case Scaling::SDS: return "sds";
-    case Scaling::SDSFric: return "sds-fric";
-  }
+  for (const ScalingLaw &k : SCALING_LAWS)
+    if (k.law == s) return k.name;
   return "?";
 }
 

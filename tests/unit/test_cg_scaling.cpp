@@ -16,9 +16,11 @@ double meff_of(double l) { return 0.5 * 1.3e-6 * l * l * l; }  // two equal grai
 TEST(Scaling, ParseAndName)
 {
   Scaling s;
-  for (const char *n : {"off", "l2", "l3", "sds", "sds-fric"}) {
-    ASSERT_TRUE(parse_scaling(n, s)) << n;
-    EXPECT_STREQ(scaling_name(s), n);
+  EXPECT_EQ(N_SCALING_LAWS, 5);  // off, l2, l3, sds, sds-fric
+  for (const ScalingLaw &k : SCALING_LAWS) {
+    ASSERT_TRUE(parse_scaling(k.name, s)) << k.name;
+    EXPECT_EQ(s, k.law);
+    EXPECT_STREQ(scaling_name(s), k.name);
   }
   EXPECT_FALSE(parse_scaling("l4", s));
   EXPECT_FALSE(parse_scaling("", s));
@@ -90,7 +92,9 @@ TEST(Scaling, OffIsIdentity)
 
 TEST(Scaling, MixedIsArithmeticMeanOfSameFactorSets)
 {
-  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric}) {
+  for (const ScalingLaw &law : SCALING_LAWS) {
+    const Scaling s = law.law;
+    if (s == Scaling::Off) continue;
     const ContactParams a = same_factor(P, 1.0, s), b = same_factor(P, 4.0, s);
     const ContactParams m = mixed_factor(P, 1.0, 4.0, s), m2 = mixed_factor(P, 4.0, 1.0, s);
     EXPECT_DOUBLE_EQ(m.kn, 0.5 * (a.kn + b.kn));
@@ -115,7 +119,9 @@ TEST(Scaling, CoeffsGiveDampingOfActualPair)
 TEST(Scaling, ParamsMixingAveragesTheDampings)
 {
   const double mp = 1.3e-6;
-  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric}) {
+  for (const ScalingLaw &law : SCALING_LAWS) {
+    const Scaling s = law.law;
+    if (s == Scaling::Off) continue;
     const double la = 1.0, lb = 2.0, ma = mp, mb = 8.0 * mp;
     const ContactParams a = same_factor(P, la, s), b = same_factor(P, lb, s);
     const ContactCoeffs c = mixed_coeffs(P, la, lb, s, Mixing::Params, ma, mb);
@@ -134,18 +140,18 @@ TEST(Scaling, ParamsMixingAveragesTheDampings)
 TEST(Scaling, NoNaNUpToFactor32)
 {
   // SDS: e_p^(l^1.5) underflows for large l; it is kept at E_MIN, and every coefficient is finite
-  for (Scaling s : {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric})
+  for (const ScalingLaw &law : SCALING_LAWS)
     for (double la = 1.0; la <= 32.0 + 1e-9; la *= std::cbrt(2.0))
       for (double lb : {1.0, 4.0, 32.0}) {
         for (Mixing mix : {Mixing::Restitution, Mixing::Params}) {
           const double ma = 1e-6 * la * la * la, mb = 1e-6 * lb * lb * lb;
-          const ContactCoeffs c = mixed_coeffs(P, la, lb, s, mix, ma, mb);
+          const ContactCoeffs c = mixed_coeffs(P, la, lb, law.law, mix, ma, mb);
           EXPECT_TRUE(std::isfinite(c.kn) && std::isfinite(c.kt) && std::isfinite(c.mu) && std::isfinite(c.cn) &&
                       std::isfinite(c.ct))
-              << scaling_name(s) << " " << la << " " << lb;
+              << law.name << " " << la << " " << lb;
           EXPECT_GE(c.cn, 0.0);
         }
-        const ContactParams g = same_factor(P, la, s);
+        const ContactParams g = same_factor(P, la, law.law);
         EXPECT_GE(g.e, E_MIN);
         EXPECT_TRUE(std::isfinite(collision_time(g.kn, 1e-6, g.e)));
       }
