@@ -29,6 +29,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+import progress  # noqa: E402  (scripts/, beside this file)
 EXAMPLE = os.path.join(ROOT, "examples", "wurster_coater")
 
 # reconstructed dimensions (see examples/wurster_coater/README.md)
@@ -210,11 +211,12 @@ def solve(wd, np_, append=False):
     if np_ > 1:
         subprocess.run(["decomposePar", "-force"], cwd=wd, env=env, check=True, stdout=subprocess.DEVNULL)
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_)] + cmd + ["-parallel"]
-    import time
-    t0 = time.time()
-    with open(os.path.join(wd, "log.mcgDEMFoam"), "a" if append else "w") as log:
-        rc = subprocess.call(cmd, cwd=wd, env=env, stdout=log, stderr=subprocess.STDOUT)
-    wall = time.time() - t0
+    # the solver's output streams to log.mcgDEMFoam; progress (fluid time of endTime, time
+    # left) every 30 s, in place on a terminal
+    m = re.search(r"endTime\s+([^;]+);", open(os.path.join(wd, "system", "controlDict")).read())
+    total = float(m.group(1)) if m else None
+    rc, wall = progress.run(cmd, wd, os.path.join(wd, "log.mcgDEMFoam"), "mcgDEMFoam " + os.path.basename(wd),
+                            total=total, env=env, append=append)
     with open(os.path.join(wd, "continuations.txt"), "a" if append else "w") as f:
         f.write("%s %.1f s rc %d\n" % ("continuation" if append else "first run", wall, rc))
     tail = open(os.path.join(wd, "log.mcgDEMFoam")).read().splitlines()

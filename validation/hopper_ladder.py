@@ -26,6 +26,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import hopper_discharge as HD  # noqa: E402
+import progress  # noqa: E402
 
 
 class Variant:
@@ -77,19 +78,18 @@ def run_one(case, v, args):
 def _run(case, v, args, name, extra):
     out = os.path.join(case.here, "runs", name)
     os.makedirs(out, exist_ok=True)
-    cmd = [args.bin, "-in", case.script, "-echo", "none", "-log", os.path.join(out, "log.liggghts"),
+    # -echo screen: the streamed output carries each run's planned length for the progress report
+    cmd = [args.bin, "-in", case.script, "-echo", "screen", "-log", os.path.join(out, "log.liggghts"),
            "-var", "out", out, "-var", "tend", str(args.tend), "-var", "size", "small"]
     for k, val in list(v.var.items()) + list(extra.items()):
         cmd += ["-var", k, val]
     if args.np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", case.example), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT)
-    wall = time.time() - t0
-    open(os.path.join(out, "stdout.txt"), "wb").write(p.stdout)
-    if p.returncode != 0:
-        sys.exit("run %s failed:\n%s" % (name, p.stdout.decode()[-3000:]))
+    # the output streams to stdout.txt as the run goes; progress every 30 s (in place on a terminal)
+    label = "%s (%s)" % (name, args.progress_tag) if getattr(args, "progress_tag", None) else name
+    rc, wall = progress.run(cmd, os.path.join(ROOT, "examples", case.example), os.path.join(out, "stdout.txt"), label)
+    if rc != 0:
+        sys.exit("run %s failed (rc %d):\n%s" % (name, rc, open(os.path.join(out, "stdout.txt")).read()[-3000:]))
     with open(os.path.join(out, "wall_s"), "w") as f:
         f.write("%.2f\n" % wall)
     with open(os.path.join(out, "revision"), "w") as f:
@@ -388,9 +388,9 @@ def main(case, argv=None):
         if n not in known:
             sys.exit("unknown variant %s (known: %s)" % (n, ", ".join(known)))
     if not args.plot_only:
-        for v in case.variants:
-            if args.only and v.name not in args.only:
-                continue
+        todo = [v for v in case.variants if not args.only or v.name in args.only]
+        for k, v in enumerate(todo, 1):
+            args.progress_tag = "variant %d of %d" % (k, len(todo))
             run_one(case, v, args)
     rows = collect(case, args)
     write_csv(case, rows, args, argv)

@@ -182,8 +182,24 @@ def run_variant(v, a):
         cmd = [sys.executable, os.path.join(ROOT, "scripts", "run_wurster.py"), "--continue", "--out", out,
                "--tend", str(a.tend)]
     t0 = time.time()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    # the driver's output (progress every 30 s) streams to runs/.../<name>.progress.txt
+    os.makedirs(run_root(a.size), exist_ok=True)
+    log = open(progress_path(a.size, v.name), "a")
+    p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+    log.close()
     return p, t0, out, cmd
+
+
+def progress_path(size, name):
+    return os.path.join(run_root(size), name + ".progress.txt")
+
+
+def last_line(path):
+    try:
+        lines = [l for l in open(path, errors="replace").read().splitlines() if l.strip()]
+    except OSError:
+        return ""
+    return lines[-1] if lines else ""
 
 
 def git_revision():
@@ -207,20 +223,27 @@ def cmd_run(a):
         todo.sort(key=lambda v: a.only.index(v.name))
     running = []
     rev = git_revision()
+    ntotal, nstarted, t_report = len(todo), 0, time.time()
     while todo or running:
         while todo and len(running) + busy(a.busy_while) < a.jobs:
             v = todo.pop(0)
             p, t0, out, cmd = run_variant(v, a)
             running.append((v, p, t0, out, cmd))
-            print("ladder: started %s" % v.name, flush=True)
+            nstarted += 1
+            print("ladder: started %s (%d of %d; progress in %s)" % (v.name, nstarted, ntotal,
+                  os.path.relpath(progress_path(a.size, v.name), ROOT)), flush=True)
         time.sleep(5)
+        if time.time() - t_report > 300:  # every 5 minutes: where each running variant is
+            t_report = time.time()
+            for v, *_ in running:
+                print("ladder: %s" % (last_line(progress_path(a.size, v.name)) or v.name + ": starting"), flush=True)
         for item in list(running):
             v, p, t0, out, cmd = item
             if p.poll() is None:
                 continue
             running.remove(item)
             wall = time.time() - t0
-            text = p.stdout.read().decode(errors="replace")
+            text = open(progress_path(a.size, v.name), errors="replace").read()
             segments = continuation_walls(out)
             if segments:  # a continued run: the solver's clock over all its segments (a segment
                 # stopped from outside, when the machine went away, is not in continuations.txt)
