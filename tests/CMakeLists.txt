@@ -65,6 +65,9 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
+# the progress report of the ladder drivers (scripts/progress.py's self-check)
+add_test(NAME scripts.progress COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/progress.py)
+set_tests_properties(scripts.progress PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "^ok")
 # the README's quick-start input, run as written
 mcg_integration_test(example.readme_quickstart test_readme QuickStart)
 # load balance: cut planes that follow the entities (fix mcg/balance)

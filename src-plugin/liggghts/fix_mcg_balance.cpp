@@ -22,6 +22,7 @@
 #include "update.h"
 
 #include "balance.h"
+#include "tolerances.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -166,7 +167,7 @@ void FixMcgBalance::plan(const std::vector<double> &w)
     const std::vector<double> old(split[d], split[d] + P + 1);
     cuts_[d] = mcg::shift_cuts(hist, old, neighbor->cutneighmax / prd);
     for (int i = 1; i < P; ++i)
-      if (std::fabs(cuts_[d][i] - old[i]) > 1e-9) pending_ = true;
+      if (std::fabs(cuts_[d][i] - old[i]) > mcg::CUT_MOVE_TOL) pending_ = true;
   }
 }
 

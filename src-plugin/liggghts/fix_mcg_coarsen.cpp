@@ -53,7 +53,7 @@ void FixMcgCoarsen::init()
 
 bool FixMcgCoarsen::wants(int i) const
 {
-  return mcg::bundled_factor(factor_->factor()[i]) <= target_ * (1.0 + 1e-9);
+  return mcg::bundled_factor(factor_->factor()[i]) <= target_ * (1.0 + mcg::TARGET_TOL);
 }
 
 /* refinement has priority where zones overlap: leave i alone if a refinement zone would
@@ -62,7 +62,7 @@ bool FixMcgCoarsen::refined_here(int i)
 {
   const double lb = mcg::bundled_factor(factor_->factor()[i]);
   for (FixMcgRefine *r : refiners_)
-    if ((atom->mask[i] & r->groupbit) && lb > r->target() * (1.0 + 1e-9) && r->inside(atom->x[i])) return true;
+    if ((atom->mask[i] & r->groupbit) && lb > r->target() * (1.0 + mcg::TARGET_TOL) && r->inside(atom->x[i])) return true;
   return false;
 }
 

@@ -46,7 +46,7 @@ static bool is_keyword(const char *s)
   return false;
 }
 
-static const double FACTOR_TOL = 1e-6;  // relative: D/d_p within this of 1 counts as 1
+static const double FACTOR_TOL = mcg::FACTOR_TOL;  // relative: D/d_p within this of 1 counts as 1
 // relax rule: 0.1 % of the diameter per collision time, chosen on the rectangular hopper
 // (validation/README.md): 1.5 % (the paper's threshold as a rate) stirred the bed (+30 %)
 static const double DEFAULT_GROWTH_RATE = 0.001;
@@ -737,7 +737,7 @@ void FixMcgFactor::tally()
   // shrunk entities and the largest overlap ratio of growers
   double sl[2] = {0.0, growth_unit_ ? growth_unit_->max_overlap_ratio() : 0.0}, sg[2];
   for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->radius[i] < regular_radius(i) * (1.0 - 1e-12)) sl[0] += 1.0;
+    if (atom->radius[i] < regular_radius(i) * (1.0 - mcg::GROWN_TOL)) sl[0] += 1.0;
   MPI_Allreduce(&sl[0], &sg[0], 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&sl[1], &sg[1], 1, MPI_DOUBLE, MPI_MAX, world);
   n_shrunk_ = sg[0];

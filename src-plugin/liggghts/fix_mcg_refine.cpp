@@ -65,7 +65,7 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
    pattern is laid out on the regular radius */
 bool FixMcgRefine::wants(int i) const
 {
-  return factor_->factor()[i] > target_ * (1.0 + 1e-9) && atom->radius[i] >= factor_->regular_radius(i) * (1.0 - 1e-12);
+  return factor_->factor()[i] > target_ * (1.0 + mcg::TARGET_TOL) && atom->radius[i] >= factor_->regular_radius(i) * (1.0 - mcg::GROWN_TOL);
 }
 
 int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)

@@ -27,6 +27,7 @@
 #include "update.h"
 
 #include "cg_scaling.h"
+#include "tolerances.h"
 
 namespace LIGGGHTS_MCG {
 
@@ -80,7 +81,7 @@ class ContactTable : protected Pointers {
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)
-        if (std::fabs(fix_->levels().factor(a) - 1.0) > 1e-6) {
+        if (std::fabs(fix_->levels().factor(a) - 1.0) > mcg::FACTOR_TOL) {
           char msg[300];
           snprintf(msg, sizeof msg, "%s: 'scaling off' but entities with CG factor %g are present: choose "
                    "scaling l2, l3, sds or sds-fric", caller_, fix_->levels().factor(a));

@@ -24,7 +24,7 @@
 
 using namespace LIGGGHTS_MCG;
 
-static const double SHRUNK = 1.0 - 1e-12;  // radius below this fraction of the regular one: growing
+static const double SHRUNK = 1.0 - mcg::GROWN_TOL;  // radius below this fraction of the regular one: growing
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
   Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), walls_dirty_(true), max_overlap_ratio_(0.0), work_(0.0),
@@ -195,7 +195,7 @@ bool Growth::step(bool *reneighbor)
       radius[i] = r_new;
     }
     // the skin left limited this jump: re-neighbour so that growth can go on
-    if (r_new < r_reg && r_new >= r + budget - 1e-15 * r_reg) skin_used = 1;
+    if (r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg) skin_used = 1;
     ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
   }
   max_overlap_ratio_ = ratio;

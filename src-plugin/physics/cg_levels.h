@@ -11,11 +11,13 @@
 #include <cmath>
 #include <vector>
 
+#include "tolerances.h"
+
 namespace mcg {
 
 class LevelSet {
  public:
-  explicit LevelSet(double rel_tol = 1e-6) : tol_(rel_tol) {}
+  explicit LevelSet(double rel_tol = FACTOR_TOL) : tol_(rel_tol) {}
 
   int size() const { return (int)f_.size(); }
   double factor(int i) const { return f_[i]; }
@@ -56,7 +58,7 @@ class LevelSet {
   {
     const double n = l * l * l;
     const double r = std::round(n);
-    return std::fabs(n - r) <= 1e-9 * n ? r : n;
+    return std::fabs(n - r) <= COUNT_SNAP_TOL * n ? r : n;
   }
 
  private:

@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "tolerances.h"
+
 namespace mcg {
 
 /* children of one refinement, in units of the parent's current radius R */
@@ -61,7 +63,7 @@ inline RefinePattern refine_pattern(double l, double target)
 {
   RefinePattern p;
   const double n = l * l * l, nt = target * target * target;
-  if (n <= nt * (1.0 + 1e-9)) return p;
+  if (n <= nt * (1.0 + TARGET_TOL)) return p;
   const int e = power_of_two_ratio(n, nt);
   if (e < 0) { p.k = -1; return p; }
   const double g = 1.0 + SIBLING_CLEARANCE;
