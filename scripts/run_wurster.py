@@ -30,6 +30,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 import progress  # noqa: E402  (scripts/, beside this file)
+from mcgtools import mpi_launcher  # noqa: E402
 EXAMPLE = os.path.join(ROOT, "examples", "wurster_coater")
 
 # reconstructed dimensions (see examples/wurster_coater/README.md)
@@ -210,7 +211,7 @@ def solve(wd, np_, append=False):
     cmd = [solver]
     if np_ > 1:
         subprocess.run(["decomposePar", "-force"], cwd=wd, env=env, check=True, stdout=subprocess.DEVNULL)
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np_)] + cmd + ["-parallel"]
+        cmd = mpi_launcher(np_) + cmd + ["-parallel"]
     # the solver's output streams to log.mcgDEMFoam; progress (fluid time of endTime, time
     # left) every 30 s, in place on a terminal
     m = re.search(r"endTime\s+([^;]+);", open(os.path.join(wd, "system", "controlDict")).read())

@@ -27,6 +27,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import hopper_discharge as HD  # noqa: E402
 import progress  # noqa: E402
+from mcgtools import mpi_launcher  # noqa: E402
 
 
 class Variant:
@@ -84,7 +85,7 @@ def _run(case, v, args, name, extra):
     for k, val in list(v.var.items()) + list(extra.items()):
         cmd += ["-var", k, val]
     if args.np > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
+        cmd = mpi_launcher(args.np) + cmd
     # the output streams to stdout.txt as the run goes; progress every 30 s (in place on a terminal)
     label = "%s (%s)" % (name, args.progress_tag) if getattr(args, "progress_tag", None) else name
     rc, wall = progress.run(cmd, os.path.join(ROOT, "examples", case.example), os.path.join(out, "stdout.txt"), label)

@@ -22,6 +22,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from mcgtools import mpi_launcher  # noqa: E402
 
 
 def loop_time(binary, model, args, extra=()):
@@ -31,7 +33,7 @@ def loop_time(binary, model, args, extra=()):
     cmd = [binary, "-in", "in.bench", "-echo", "none", "-var", "model", model,
            "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)] + list(extra)
     if args.np > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
+        cmd = mpi_launcher(args.np) + cmd
     out = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout.decode(errors="replace")
     times = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
     if len(times) < 2:

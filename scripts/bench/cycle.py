@@ -28,7 +28,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
-from bench import machine  # noqa: E402
+from bench import machine, mpi_launcher  # noqa: E402
 
 SCRIPT = """atom_style    granular
 atom_modify   map {map}
@@ -91,7 +91,7 @@ def run(binary, map_style, args):
     # unbuffered, so that the start of the timed run is seen when it happens
     cmd = ["stdbuf", "-o0", "-e0", binary, "-in", "in.cycle", "-echo", "none", "-log", "log.liggghts"]
     if args.np > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(args.np)] + cmd
+        cmd = mpi_launcher(args.np) + cmd
     p = subprocess.Popen(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     lines, mem = [], {}
 

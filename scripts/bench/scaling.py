@@ -28,11 +28,11 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
-from bench import machine  # noqa: E402
+from bench import machine, mpi_launcher  # noqa: E402
 
 
 def mpirun(np_):
-    return [] if np_ == 1 else ["mpirun", "--allow-run-as-root", "-np", str(np_)]
+    return mpi_launcher(np_)
 
 
 def liggghts_case(example, extra):

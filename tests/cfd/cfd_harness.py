@@ -11,6 +11,18 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def _load_launcher():
+    """scripts/mcgtools/mpi.py, the project's one MPI launcher (MCG_MPIRUN), loaded by path"""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("mcgtools_mpi", os.path.join(ROOT, "scripts", "mcgtools", "mpi.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.mpi_launcher
+
+
+mpi_launcher = _load_launcher()
 CASES = os.path.join(HERE, "cases")
 
 
@@ -53,7 +65,7 @@ def run(wd, np=1, timeout=1200, expect_fail=False):
         p = subprocess.run(["decomposePar", "-force"], cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env())
         if p.returncode != 0:
             raise RuntimeError("decomposePar failed:\n%s" % p.stdout.decode()[-3000:])
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + cmd + ["-parallel"]
+        cmd = mpi_launcher(np, oversubscribe=True) + cmd + ["-parallel"]
     p = subprocess.run(["stdbuf", "-o0", "-e0"] + cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        env=env(), timeout=timeout)
     out = p.stdout.decode(errors="replace")

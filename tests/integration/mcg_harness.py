@@ -12,6 +12,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
+def _load_launcher():
+    """scripts/mcgtools/mpi.py, the project's one MPI launcher (MCG_MPIRUN), loaded by path"""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("mcgtools_mpi", os.path.join(ROOT, "scripts", "mcgtools", "mpi.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.mpi_launcher
+
+
+mpi_launcher = _load_launcher()
+
+
 def binary():
     b = os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts"))
     if not os.access(b, os.X_OK):
@@ -37,7 +49,7 @@ def run(script, nprocs=1, workdir=None, files=None, timeout=900, expect_fail=Fal
     # unbuffered: LIGGGHTS' error->one() aborts without flushing the screen
     cmd = ["stdbuf", "-o0", "-e0", binary(), "-in", "in.test", "-log", "log.liggghts", "-echo", "none"]
     if nprocs > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
+        cmd = mpi_launcher(nprocs, oversubscribe=True) + cmd
     env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
     p = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        timeout=timeout, env=env)
