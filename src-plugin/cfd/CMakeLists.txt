@@ -49,14 +49,13 @@ target_compile_definitions(mcg_cfd_bridge PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MP
 target_link_libraries(mcg_cfd_bridge PRIVATE MPI::MPI_C)
 set_target_properties(mcg_cfd_bridge PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
 
+# every coupling/*.C: a model is one file pair that registers itself (e.g. coupling/<law>Drag.C)
+file(GLOB MCG_COUPLING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.C")
 add_executable(mcgDEMFoam
   solver/mcgDEMFoam.C
-  coupling/particleCoupling.C
-  coupling/voidFractionModel.C
-  coupling/dragModel.C
+  ${MCG_COUPLING_SOURCES}
   $<TARGET_OBJECTS:mcg_cfd_bridge>)
-set_source_files_properties(solver/mcgDEMFoam.C coupling/particleCoupling.C coupling/voidFractionModel.C
-                            coupling/dragModel.C PROPERTIES LANGUAGE CXX)
+set_source_files_properties(solver/mcgDEMFoam.C ${MCG_COUPLING_SOURCES} PROPERTIES LANGUAGE CXX)
 target_include_directories(mcgDEMFoam PRIVATE solver coupling "${CMAKE_SOURCE_DIR}/src-plugin/physics")
 target_include_directories(mcgDEMFoam SYSTEM PRIVATE ${OF_INCLUDES})  # OpenFOAM's warnings are not ours
 target_compile_definitions(mcgDEMFoam PRIVATE ${OF_DEFS})

@@ -66,6 +66,38 @@ inline double grain_drag_coefficient(double Vg, double eps, double rho, double m
   return Vg * gidaspow_beta(eps, rho, mu, dp, urel) / s;
 }
 
+/* Di Felice (1994): the drag on one sphere of diameter d in a suspension of void fraction
+   eps, F = 1/8 Cd rho pi d^2 eps^(2 - chi) |u - v| (u - v), with
+   Cd = (0.63 + 4.8 / sqrt(Re))^2 and chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2),
+   Re = eps rho d |u - v| / mu (the CFDEM form). Returns the coefficient K of F = K (u - v)
+   of one sphere [kg/s], finite as |u - v| -> 0 (Cd |u - v| -> 23.04 mu / (eps rho d)). */
+inline double difelice_chi(double re)
+{
+  if (re <= 0.0) return 3.7;  // log10 Re -> -inf
+  const double a = 1.5 - std::log10(re);
+  return 3.7 - 0.65 * std::exp(-0.5 * a * a);
+}
+
+inline double difelice_sphere_K(double eps, double rho, double mu, double d, double urel)
+{
+  const double re = reynolds(eps, rho, d, urel, mu);
+  double cd_u;  // Cd |u - v|
+  if (re > 0.0) {
+    const double c = 0.63 + 4.8 / std::sqrt(re);
+    cd_u = c * c * urel;
+  } else
+    cd_u = 23.04 * mu / (eps * rho * d);  // (4.8)^2 / Re * urel at Re -> 0
+  return 0.125 * cd_u * rho * M_PI * d * d * std::pow(eps, 2.0 - difelice_chi(re));
+}
+
+/* the Di Felice coefficient of a grain of regular volume Vg whose primary particle has the
+   diameter dp: volume-based CG scaling, Vg / Vp primary particles' worth */
+inline double difelice_grain_K(double Vg, double eps, double rho, double mu, double dp, double urel)
+{
+  const double Vp = M_PI / 6.0 * dp * dp * dp;
+  return Vg / Vp * difelice_sphere_K(eps, rho, mu, dp, urel);
+}
+
 /* Ergun's pressure gradient through a fixed bed of porosity eps at superficial velocity U */
 inline double ergun_pressure_gradient(double eps, double rho, double mu, double d, double U)
 {

@@ -164,6 +164,40 @@ class SettlingSphere(unittest.TestCase):
         self.assertLess(max(late) - min(late), 0.005 * ut)
 
 
+def difelice_terminal_velocity(rho_p, d, rho, mu, g):
+    """one sphere in an unbounded fluid under Di Felice's drag (eps = 1: Cd = (0.63 +
+    4.8 / sqrt(Re))^2) with buoyancy: (rho_p - rho) g pi d^3 / 6 = Cd rho pi d^2 u^2 / 8"""
+    lo, hi = 1e-9, 10.0
+    for _ in range(200):
+        u = 0.5 * (lo + hi)
+        re = rho * d * u / mu
+        cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
+        if cd * rho * u * u / 8.0 * 6.0 / d > (rho_p - rho) * g:
+            hi = u
+        else:
+            lo = u
+    return 0.5 * (lo + hi)
+
+
+class SettlingSphereDiFelice(unittest.TestCase):
+    """the same sphere under the second drag law (dragModel diFelice, one file pair): its
+    terminal velocity is Di Felice's, which differs from Schiller-Naumann's by some per cent"""
+
+    def test_terminal_velocity(self):
+        wd = C.prepare("settling", {"constant/couplingProperties": [(r"^dragModel\s+\S+;", "dragModel diFelice;")]})
+        out = C.run(wd)
+        self.assertIn("drag model diFelice", out)
+        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
+        late = [r[2] for r in rows if r[0] >= 0.15]
+        self.assertGreater(len(late), 20)
+        v = -sum(late) / len(late)
+        ut = difelice_terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
+        us = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
+        print("settling (Di Felice): %.5f m/s, prediction %.5f m/s, ratio %.4f (Schiller-Naumann %.5f)" % (v, ut, v / ut, us))
+        self.assertLess(abs(v / ut - 1), 0.02)
+        self.assertGreater(abs(ut / us - 1), 0.03, "the two laws should differ here, or the test cannot tell them apart")
+
+
 def ergun_umf(eps, d, rho_p, rho=RHO, mu=MU, g=9.81):
     """superficial velocity at which Ergun's pressure drop equals the bed's buoyant weight"""
     a = 150 * (1 - eps) ** 2 * mu / (eps ** 3 * d * d)
@@ -297,6 +331,13 @@ class BadInput(unittest.TestCase):
         os.remove(os.path.join(wd, "constant", "couplingProperties"))
         out = C.run(wd, expect_fail=True)
         self.assertIn("couplingProperties", out)
+
+    def test_unknown_drag_law_lists_the_valid_ones(self):
+        wd = C.prepare("packed_bed", {"constant/couplingProperties": [(r"^dragModel\s+\S+;", "dragModel stokes;")]})
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("stokes", out)
+        for name in ("gidaspow", "diFelice"):
+            self.assertIn(name, out)
 
     def test_cfd_step_not_a_multiple(self):
         wd = C.prepare("packed_bed", {"system/controlDict": [(r"^deltaT\s+\S+;", "deltaT 1.3e-3;")]})

@@ -131,3 +131,36 @@ TEST(VoidFraction, DividedPartsLieInTheirShells)
     for (int d = 0; d < 3; ++d) m[d] += p[d] / pts.size();
   EXPECT_LT(std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]), 0.1);
 }
+
+// Di Felice (1994), the CFDEM form: a second drag law, against its formula written out here
+TEST(Drag, DiFeliceAgainstItsFormula)
+{
+  const double rho = 1.2, mu = 1.8e-5, d = 1e-3;
+  for (double eps : {0.4, 0.6, 0.85, 1.0})
+    for (double u : {0.01, 0.1, 1.0, 10.0}) {
+      const double re = eps * rho * d * u / mu;
+      const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2.0);
+      const double chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(re), 2.0) / 2.0);
+      const double F = 0.5 * cd * rho * (M_PI * d * d / 4.0) * eps * eps * u * u * std::pow(eps, -chi);
+      EXPECT_NEAR(D::difelice_sphere_K(eps, rho, mu, d, u) * u, F, 1e-12 * F) << eps << " " << u;
+    }
+  // one value by hand: eps 0.6, |u - v| = 1 m/s, Re = 40: Cd 1.92918, chi 3.05338
+  EXPECT_NEAR(D::difelice_sphere_K(0.6, rho, mu, d, 1.0), 1.55706e-6, 1e-4 * 1.55706e-6);
+  EXPECT_NEAR(D::difelice_chi(std::pow(10.0, 1.5)), 3.05, 1e-12);  // the dip of chi at Re = 10^1.5
+}
+
+TEST(Drag, DiFeliceLimitsAndScaling)
+{
+  const double rho = 1000.0, mu = 1e-3, d = 5e-4;
+  // creeping flow: K stays finite and continuous as |u - v| -> 0: 23.04 / 24 of Stokes
+  const double K0 = D::difelice_sphere_K(1.0, rho, mu, d, 0.0);
+  EXPECT_NEAR(K0, 23.04 / 24.0 * 3.0 * M_PI * mu * d, 1e-12 * K0);
+  EXPECT_NEAR(D::difelice_sphere_K(1.0, rho, mu, d, 1e-9), K0, 1e-3 * K0);
+  // volume-based CG: a grain of 8 primaries' volume gets 8 primaries' drag
+  const double Vp = M_PI / 6.0 * d * d * d;
+  for (double eps : {0.45, 0.9})
+    EXPECT_NEAR(D::difelice_grain_K(8.0 * Vp, eps, rho, mu, d, 0.05), 8.0 * D::difelice_sphere_K(eps, rho, mu, d, 0.05),
+                1e-12 * D::difelice_grain_K(8.0 * Vp, eps, rho, mu, d, 0.05));
+  // denser suspensions drag harder (eps^(2 - chi), chi > 2)
+  EXPECT_GT(D::difelice_sphere_K(0.5, rho, mu, d, 0.05), D::difelice_sphere_K(0.9, rho, mu, d, 0.05));
+}

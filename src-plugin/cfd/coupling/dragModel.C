@@ -1,7 +1,5 @@
 /* liggghts-mcg: drag models. GPL-2.0-or-later. */
 #include "dragModel.H"
-#include "addToRunTimeSelectionTable.H"
-#include "drag.h"
 
 namespace Foam
 {
@@ -10,8 +8,6 @@ namespace mcg
 
 defineTypeNameAndDebug(dragModel, 0);
 defineRunTimeSelectionTable(dragModel, dictionary);
-defineTypeNameAndDebug(gidaspowDrag, 0);
-addToRunTimeSelectionTable(dragModel, gidaspowDrag, dictionary);
 
 autoPtr<dragModel> dragModel::New(const dictionary& dict)
 {
@@ -26,14 +22,6 @@ autoPtr<dragModel> dragModel::New(const dictionary& dict)
         ) << exit(FatalIOError);
     }
     return autoPtr<dragModel>(cstrIter()(dict));
-}
-
-scalar gidaspowDrag::K
-(
-    scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel
-) const
-{
-    return ::mcg::drag::grain_drag_coefficient(Vg, eps, rho, mu, dp, urel);
 }
 
 } // namespace mcg

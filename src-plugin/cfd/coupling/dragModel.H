@@ -3,8 +3,10 @@
   GPL-2.0-or-later.
 
   couplingProperties:
-      dragModel  gidaspow;
+      dragModel  gidaspow;     // or diFelice; an unknown name lists the valid ones
 
+  Each law is one file pair (<name>Drag.H/.C) that registers itself in the run-time
+  selection table, with its formula in physics/drag.h and its unit test.
   A model gives the coefficient K of the drag F = K (u_f - v) on one entity, from its
   regular volume V_g, its primary diameter d_p and the cell's void fraction: volume-based CG
   scaling, beta(d_p) and l^3 times the primary particle's force (physics/drag.h).
@@ -42,14 +44,6 @@ public:
     ) const = 0;
 };
 
-
-class gidaspowDrag : public dragModel
-{
-public:
-    TypeName("gidaspow");
-    gidaspowDrag(const dictionary& dict) : dragModel(dict) {}
-    scalar K(scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel) const;
-};
 
 } // namespace mcg
 } // namespace Foam
