@@ -42,7 +42,7 @@ set(OF_OPTS -m64 -ftemplate-depth-100 -Wno-old-style-cast -Wno-unused-parameter 
 
 # the bridge: the only file that sees LIGGGHTS' headers
 add_library(mcg_cfd_bridge OBJECT coupling/liggghts_bridge.cpp)
-target_include_directories(mcg_cfd_bridge PRIVATE "${CMAKE_SOURCE_DIR}/src-plugin/liggghts")
+target_include_directories(mcg_cfd_bridge PRIVATE "${CMAKE_SOURCE_DIR}/src-plugin/liggghts" "${CMAKE_SOURCE_DIR}/src-plugin/physics")
 target_include_directories(mcg_cfd_bridge SYSTEM PRIVATE "${LIGGGHTS_SRC}")
 target_compile_options(mcg_cfd_bridge PRIVATE -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
 target_compile_definitions(mcg_cfd_bridge PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

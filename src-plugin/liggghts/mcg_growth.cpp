@@ -155,8 +155,18 @@ bool Growth::step(bool *reneighbor)
     for (size_t q = 0; q < nb.size(); ++q) {
       const int j = nb[q];
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      dist[q] = std::sqrt(dx * dx + dy * dy + dz * dz);
-      g.neighbour(dist[q], radius[j], radius[j] < factor_->regular_radius(j) * SHRUNK);
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const bool growing_j = radius[j] < factor_->regular_radius(j) * SHRUNK;
+      // a neighbour that i cannot touch even at its regular radius (a growing one: sharing
+      // the gap) changes nothing: skip it without the square root. The skin of the neighbour
+      // list is set by the largest grains, so most neighbours of a fine grower are such.
+      const double reach = growing_j ? 2.0 * r_reg - r + radius[j] : r_reg + radius[j];
+      if (d2 >= reach * reach) {
+        dist[q] = HUGE_VAL;
+        continue;
+      }
+      dist[q] = std::sqrt(d2);
+      g.neighbour(dist[q], radius[j], growing_j);
     }
     double delta[3];
     hw.clear();

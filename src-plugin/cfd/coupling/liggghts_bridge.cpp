@@ -5,6 +5,7 @@
 #include "atom.h"
 #include "error.h"
 #include "fix_mcg_cfd_force.h"
+#include "fix_mcg_factor.h"
 #include "fix_property_atom.h"
 #include "input.h"
 #include "lammps.h"
@@ -83,8 +84,11 @@ void LiggghtsBridge::gather(ParticleSet &all)
   LAMMPS_NS::Fix *ff = lmp_->modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, "mcg coupling", false);
   if (ff) factor = ff->vector_atom;
 
-  // one packed record per particle: tag, x(3), v(3), d, vol, l
-  const int w = 10;
+  // the primary diameter per type from fix mcg/factor (its 'dp'); without it, from the volume
+  LAMMPS_NS::FixMcgFactor *mf = static_cast<LAMMPS_NS::FixMcgFactor *>(lmp_->modify->find_fix_style("mcg/factor", 0));
+
+  // one packed record per particle: tag, x(3), v(3), d, vol, l, dp
+  const int w = 11;
   std::vector<double> mine((size_t)w * n), buf((size_t)w * total);
   for (int i = 0; i < n; ++i) {
     double *r = &mine[(size_t)w * i];
@@ -93,6 +97,7 @@ void LiggghtsBridge::gather(ParticleSet &all)
     r[7] = 2.0 * atom->radius[i];
     r[8] = atom->rmass[i] / atom->density[i];
     r[9] = factor && factor[i] > 0.0 ? factor[i] : 1.0;
+    r[10] = mf ? mf->primary_diameter(atom->type[i]) : std::cbrt(6.0 * r[8] / M_PI) / r[9];
   }
   std::vector<int> wc(nproc), wd(nproc);
   for (int r = 0; r < nproc; ++r) { wc[r] = w * counts[r]; wd[r] = w * displs[r]; }
@@ -112,7 +117,7 @@ void LiggghtsBridge::gather(ParticleSet &all)
     all.d[k] = r[7];
     all.vol[k] = r[8];
     all.l[k] = r[9];
-    all.dp[k] = std::cbrt(6.0 * r[8] / M_PI) / r[9];
+    all.dp[k] = r[10];
   }
 }
 
