@@ -75,6 +75,13 @@ mcg_integration_test(balance.gas test_balance Gas)
 mcg_integration_test(balance.discharge test_balance Discharge)
 mcg_integration_test(balance.bad_input test_balance BadInput)
 
+# tests that start MPI ranks hold that many cores, so that CTest -j N does not stack them on
+# the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
+# scripts/mcgtools/mpi.py)
+set_tests_properties(balance.gas balance.discharge factor.insertion
+                     mcg.restart_discharge mcg.fuzz PROPERTIES PROCESSORS 2)
+set_tests_properties(mcg.pairing mcg.conservation PROPERTIES PROCESSORS 3)
+
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)
   function(mcg_cfd_test name cls)
@@ -99,4 +106,5 @@ if(MCG_HAVE_CFD)
   mcg_cfd_test(example.wurster_generator Generator test_wurster)
   mcg_cfd_test(example.wurster_short_run ShortRun test_wurster)
   mcg_cfd_test(example.wurster_continue Continue test_wurster)
+  set_tests_properties(cfd.packed_bed PROPERTIES PROCESSORS 2)
 endif()

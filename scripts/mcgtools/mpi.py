@@ -24,5 +24,19 @@ def mpi_launcher(np_, oversubscribe=False):
     return cmd + ["-np", str(np_)]
 
 
+def shared_machine_env(env=None):
+    """the environment for ranks that share their cores with other jobs (the test suite runs
+    several tests at once): Open MPI may oversubscribe, binds no rank to a core, and yields
+    the core while it waits for a message instead of spinning on it. A spinning rank that
+    waits for a partner which is not scheduled holds the core it waits for: two 2-rank runs
+    on 2 cores, each sure it has both, then run many times slower than one after the other.
+    The variables are Open MPI's; other MPIs ignore them."""
+    e = dict(os.environ if env is None else env)
+    e["OMPI_MCA_rmaps_base_oversubscribe"] = "1"
+    e["OMPI_MCA_mpi_yield_when_idle"] = "1"
+    e["OMPI_MCA_hwloc_base_binding_policy"] = "none"
+    return e
+
+
 if __name__ == "__main__":
     print(" ".join(mpi_launcher(2)))

@@ -19,10 +19,11 @@ def _load_launcher():
     spec = importlib.util.spec_from_file_location("mcgtools_mpi", os.path.join(ROOT, "scripts", "mcgtools", "mpi.py"))
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    return mod.mpi_launcher
+    return mod
 
 
-mpi_launcher = _load_launcher()
+_mpi = _load_launcher()
+mpi_launcher, shared_machine_env = _mpi.mpi_launcher, _mpi.shared_machine_env
 CASES = os.path.join(HERE, "cases")
 
 
@@ -34,9 +35,8 @@ def solver():
 
 
 def env():
-    e = dict(os.environ)
+    e = shared_machine_env()
     e.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    e["OMPI_MCA_rmaps_base_oversubscribe"] = "1"
     return e
 
 

@@ -18,10 +18,11 @@ def _load_launcher():
     spec = importlib.util.spec_from_file_location("mcgtools_mpi", os.path.join(ROOT, "scripts", "mcgtools", "mpi.py"))
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    return mod.mpi_launcher
+    return mod
 
 
-mpi_launcher = _load_launcher()
+_mpi = _load_launcher()
+mpi_launcher, shared_machine_env = _mpi.mpi_launcher, _mpi.shared_machine_env
 
 
 def binary():
@@ -50,7 +51,7 @@ def run(script, nprocs=1, workdir=None, files=None, timeout=900, expect_fail=Fal
     cmd = ["stdbuf", "-o0", "-e0", binary(), "-in", "in.test", "-log", "log.liggghts", "-echo", "none"]
     if nprocs > 1:
         cmd = mpi_launcher(nprocs, oversubscribe=True) + cmd
-    env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
+    env = shared_machine_env()
     p = subprocess.run(cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        timeout=timeout, env=env)
     out = p.stdout.decode(errors="replace")
