@@ -22,6 +22,7 @@
 #include "update.h"
 
 #include "balance.h"
+#include "mcg_args.h"
 #include "tolerances.h"
 
 using namespace LAMMPS_NS;
@@ -33,39 +34,20 @@ FixMcgBalance::FixMcgBalance(LAMMPS *lmp, int narg, char **arg) :
   nbalance_(0)
 {
   char msg[300];
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   dims_[0] = dims_[1] = dims_[2] = 1;
   int iarg = 3;
   while (iarg < narg) {
     const char *key = arg[iarg];
-    if (iarg + 1 >= narg) {
-      snprintf(msg, sizeof msg, "keyword '%s' needs a value", key);
-      error->fix_error(FLERR, this, msg);
-    }
-    const char *val = arg[iarg + 1];
+    const char *val = a.value(iarg, "a value");
     if (strcmp(key, "every") == 0) {
-      every_ = force->inumeric(FLERR, val);
-      if (every_ < 1) {
-        snprintf(msg, sizeof msg, "'every' must be >= 1, got '%s'", val);
-        error->fix_error(FLERR, this, msg);
-      }
+      every_ = a.steps(iarg);
     } else if (strcmp(key, "thresh") == 0) {
-      thresh_ = force->numeric(FLERR, val);
-      if (!(thresh_ >= 1.0)) {
-        snprintf(msg, sizeof msg, "'thresh' is a max / mean ratio and must be >= 1, got '%s'", val);
-        error->fix_error(FLERR, this, msg);
-      }
+      thresh_ = a.at_least(iarg, 1.0, "a max / mean ratio");
     } else if (strcmp(key, "recount") == 0) {
-      recount_ = force->numeric(FLERR, val);
-      if (!(recount_ >= 0.0)) {
-        snprintf(msg, sizeof msg, "'recount' must be a fraction >= 0 (0: off), got '%s'", val);
-        error->fix_error(FLERR, this, msg);
-      }
+      recount_ = a.at_least(iarg, 0.0, "a fraction (0: off)");
     } else if (strcmp(key, "bins") == 0) {
-      bins_ = force->inumeric(FLERR, val);
-      if (bins_ < 10) {
-        snprintf(msg, sizeof msg, "'bins' (per rank along an axis) must be >= 10, got '%s'", val);
-        error->fix_error(FLERR, this, msg);
-      }
+      bins_ = a.integer(iarg, 10, "a number of bins per rank along an axis");
     } else if (strcmp(key, "dims") == 0) {
       dims_[0] = dims_[1] = dims_[2] = 0;
       const size_t n = strlen(val);

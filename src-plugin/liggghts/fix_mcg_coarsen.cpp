@@ -18,6 +18,7 @@
 #include "modify.h"
 #include "region.h"
 
+#include "mcg_args.h"
 #include "pairing.h"
 #include "refine_pattern.h"
 
@@ -26,15 +27,11 @@ using namespace LAMMPS_NS;
 FixMcgCoarsen::FixMcgCoarsen(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), search_(2.0)
 {
   char msg[200];
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   int iarg = iarg_;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "search") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'search' needs a value");
-      search_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (!(search_ > 0.0)) {
-        snprintf(msg, sizeof msg, "'search' must be > 0 (in regular diameters), got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      search_ = a.positive(iarg, "a distance in regular diameters");
       iarg += 2;
     } else {
       snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, search)", arg[iarg]);

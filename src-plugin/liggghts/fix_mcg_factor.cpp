@@ -22,6 +22,7 @@
 #include "neigh_list.h"
 #include "pair.h"
 
+#include "mcg_args.h"
 #include "mcg_growth.h"
 #include "mcg_massflow.h"
 
@@ -30,9 +31,8 @@ using namespace FixConst;
 
 static bool is_number(const char *s)
 {
-  char *end = NULL;
-  strtod(s, &end);
-  return end != s && *end == '\0';
+  double v;
+  return mcg::parse_number(s, v);
 }
 
 // the keywords, in the order of the documentation ('extensive' takes IDs up to the next one)
@@ -83,21 +83,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 {
   LIGGGHTS_MCG::Growth::Settings gs;
   bool have_rate = false;
-  // 'keyword N' with N >= 1
-  auto steps_keyword = [&](int iarg, const char *name, const char *what) {
-    if (iarg + 1 >= narg) {
-      char msg[200];
-      snprintf(msg, sizeof msg, "keyword '%s' needs %s", name, what);
-      error->fix_error(FLERR, this, msg);
-    }
-    const int n = force->inumeric(FLERR, arg[iarg + 1]);
-    if (n < 1) {
-      char msg[200];
-      snprintf(msg, sizeof msg, "'%s' must be >= 1, got '%s'", name, arg[iarg + 1]);
-      error->fix_error(FLERR, this, msg);
-    }
-    return n;
-  };
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
   if (igroup != 0)
@@ -119,7 +105,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       }
       for (int t = 1; t <= ntypes; ++t) {
         const char *s = arg[iarg + 1 + (n == 1 ? 0 : t - 1)];
-        dp_[t] = force->numeric(FLERR, s);
+        mcg::parse_number(s, dp_[t]);  // is_number() accepted it
         if (!(dp_[t] > 0.0)) {
           char msg[200];
           snprintf(msg, sizeof msg, "primary diameter 'dp' of type %d must be > 0, got '%s'", t, s);
@@ -129,19 +115,13 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       have_dp = true;
       iarg += 1 + n;
     } else if (strcmp(arg[iarg], "growth") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth' needs an overlap threshold");
-      growth_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (!(growth_ > 0.0 && growth_ < 0.5)) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "'growth' threshold is a fraction of the diameter in (0, 0.5), got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      growth_ = a.number_in(iarg, 0.0, 0.5, "an overlap threshold (a fraction of the diameter)");
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_steps") == 0) {
-      gs.steps = steps_keyword(iarg, "growth_steps", "a number of steps");
+      gs.steps = a.steps(iarg);
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
-      gs.reneigh_gap = steps_keyword(iarg, "growth_reneighbor", "a number of steps");
+      gs.reneigh_gap = a.steps(iarg);
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_rule") == 0) {
       if (iarg + 1 >= narg || !mcg::parse_growth_rule(arg[iarg + 1], gs.rule)) {
@@ -152,7 +132,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       }
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_every") == 0) {
-      gs.every = steps_keyword(iarg, "growth_every", "a number of steps");
+      gs.every = a.steps(iarg);
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_spin") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "keep") && strcmp(arg[iarg + 1], "omega"))) {
@@ -163,14 +143,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       gs.keep_spin = strcmp(arg[iarg + 1], "keep") == 0;
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_rate") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'growth_rate' needs a value");
-      gs.rate = force->numeric(FLERR, arg[iarg + 1]);
-      if (!(gs.rate > 0.0 && gs.rate <= 1.0)) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "'growth_rate' is a fraction of the diameter per collision time in (0, 1], got '%s'",
-                 arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      gs.rate = a.number_in(iarg, 0.0, 1.0, "a fraction of the diameter per collision time", true);
       have_rate = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "lost") == 0) {
@@ -179,9 +152,8 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       lost_error_ = strcmp(arg[iarg + 1], "error") == 0;
       iarg += 2;
     } else if (strcmp(arg[iarg], "max_levels") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'max_levels' needs a value");
-      max_levels_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (max_levels_ < 1 || max_levels_ > 256) {
+      max_levels_ = a.integer(iarg, 1, "a number of factor levels");
+      if (max_levels_ > 256) {
         char msg[200];
         snprintf(msg, sizeof msg, "'max_levels' must be in 1..256, got '%s'", arg[iarg + 1]);
         error->fix_error(FLERR, this, msg);

@@ -16,6 +16,8 @@
 
 #include "refine_pattern.h"
 
+#include "mcg_args.h"
+
 using namespace LAMMPS_NS;
 
 /* the value of keyword arg[iarg], one of two words: true for the second; anything else is an
@@ -43,14 +45,7 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
       random_ = second_of(arg, narg, iarg, "axes", "random");
       iarg += 2;
     } else if (strcmp(arg[iarg], "seed") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'seed' expects a positive integer");
-      char *end = nullptr;
-      const long long sd = strtoll(arg[iarg + 1], &end, 10);
-      if (sd <= 0 || *end != '\0') {
-        snprintf(msg, sizeof msg, "keyword 'seed' expects a positive integer, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
-      seed_ = (unsigned long long)sd;
+      seed_ = (unsigned long long)LIGGGHTS_MCG::FixArgs(error, this, narg, arg).integer(iarg, 1, "a positive integer");
       iarg += 2;
     } else {
       snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern, orient, seed)", arg[iarg]);

@@ -16,6 +16,8 @@
 #include "residence.h"
 #include "update.h"
 
+#include "mcg_args.h"
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
@@ -25,6 +27,7 @@ FixMcgResidence::FixMcgResidence(LAMMPS *lmp, int narg, char **arg)
 {
   bool have_start = false, have_end = false;
   char msg[256];
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) {
       snprintf(msg, sizeof msg, "keyword '%s' needs a value", arg[iarg]);
@@ -39,10 +42,10 @@ FixMcgResidence::FixMcgResidence(LAMMPS *lmp, int narg, char **arg)
       region_id_ = new char[strlen(arg[iarg + 1]) + 1];
       strcpy(region_id_, arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "start") == 0) {
-      t0_ = force->numeric(FLERR, arg[iarg + 1]);
+      t0_ = a.at_least(iarg, 0.0, "a simulation time");
       have_start = true;
     } else if (strcmp(arg[iarg], "end") == 0) {
-      t1_ = force->numeric(FLERR, arg[iarg + 1]);
+      t1_ = a.positive(iarg, "a simulation time");
       have_end = true;
     } else {
       snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region start end)", arg[iarg]);

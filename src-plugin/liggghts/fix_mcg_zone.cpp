@@ -22,6 +22,8 @@
 
 #include "refine_pattern.h"
 
+#include "mcg_args.h"
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
@@ -30,6 +32,7 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
   levels_checked_(-1), iarg_(3), t_zone_(0.0), t_run_start_(0.0), ndone_run_(0)
 {
   char msg[300];
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "region") == 0) {
@@ -44,20 +47,10 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
       strcpy(region_id_, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "target") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'target' needs a factor");
-      target_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (!(target_ >= 1.0)) {
-        snprintf(msg, sizeof msg, "target factor must be >= 1, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      target_ = a.at_least(iarg, 1.0, "a factor");
       iarg += 2;
     } else if (strcmp(arg[iarg], "every") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'every' needs a number of steps");
-      every_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (every_ < 1) {
-        snprintf(msg, sizeof msg, "'every' must be >= 1, got '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
+      every_ = a.steps(iarg);
       iarg += 2;
     } else
       break;  // the subclass' keywords follow

@@ -125,6 +125,9 @@ class BadInput(unittest.TestCase):
         self.fails("fix bal all mcg/balance weight atoms\n", "'weight' must be 'entities' or 'neighbors', got 'atoms'")
         self.fails("fix bal all mcg/balance every\n", "keyword 'every' needs a value")
         self.fails("fix bal all mcg/balance speed 2\n", "unknown keyword 'speed'")
+        # not numbers: named with the keyword, not LIGGGHTS' generic "Expected ... parameter"
+        self.fails("fix bal all mcg/balance every 10x\n", "keyword 'every' needs a number of steps, got '10x'")
+        self.fails("fix bal all mcg/balance thresh abc\n", "keyword 'thresh' needs a max / mean ratio, got 'abc'")
 
     def test_must_come_after_fixes_that_change_atoms(self):
         self.fails("fix bal all mcg/balance\nregion z block INF INF INF INF INF 0.01 units box\n"

@@ -580,7 +580,11 @@ class BadInput(unittest.TestCase):
 
     def test_target_below_one(self):
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target 0.5 every 10\n",
-                   "target factor must be >= 1", "0.5")
+                   "'target' must be >= 1, got '0.5'")
+        self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target two every 10\n",
+                   "mcg/coarsen", "keyword 'target' needs a factor, got 'two'")
+        self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target 2 every 10 search 0\n",
+                   "'search' must be > 0, got '0'")
 
     def test_unreachable_target(self):
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 3 every 10\n",
@@ -589,8 +593,8 @@ class BadInput(unittest.TestCase):
     def test_bad_orientation(self):
         r = "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10 "
         self.fails(r + "orient sideways\n", "mcg/refine", "'orient' expects 'axes' or 'random'", "sideways")
-        self.fails(r + "orient random seed 12x\n", "mcg/refine", "'seed' expects a positive integer", "12x")
-        self.fails(r + "orient random seed -3\n", "mcg/refine", "'seed' expects a positive integer", "-3")
+        self.fails(r + "orient random seed 12x\n", "mcg/refine", "keyword 'seed' needs a positive integer, got '12x'")
+        self.fails(r + "orient random seed -3\n", "mcg/refine", "'seed' must be >= 1, got '-3'")
         self.fails(r + "seed 7\n", "mcg/refine", "'seed' is only used with 'orient random'")
 
     def test_needs_growth(self):
