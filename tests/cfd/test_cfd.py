@@ -198,6 +198,26 @@ class SettlingSphereDiFelice(unittest.TestCase):
         self.assertGreater(abs(ut / us - 1), 0.03, "the two laws should differ here, or the test cannot tell them apart")
 
 
+class SettlingSphereBuoyancy(unittest.TestCase):
+    """the same sphere with the force models (drag buoyancy): Archimedes' force from g instead
+    of the pressure gradient gives the same terminal velocity (without buoyancy the sphere
+    would fall 1.4 times as fast)"""
+
+    def test_terminal_velocity(self):
+        wd = C.prepare("settling", {"constant/couplingProperties": [
+            (r"^forceModels\s+\([^)]*\);", "forceModels (drag buoyancy);")]})
+        out = C.run(wd)
+        self.assertIn("force model buoyancy", out)
+        self.assertNotIn("force model pressureGradient", out)
+        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
+        late = [r[2] for r in rows if r[0] >= 0.15]
+        self.assertGreater(len(late), 20)
+        v = -sum(late) / len(late)
+        ut = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
+        print("settling (buoyancy model): %.5f m/s, prediction %.5f m/s, ratio %.4f" % (v, ut, v / ut))
+        self.assertLess(abs(v / ut - 1), 0.02)
+
+
 def ergun_umf(eps, d, rho_p, rho=RHO, mu=MU, g=9.81):
     """superficial velocity at which Ergun's pressure drop equals the bed's buoyant weight"""
     a = 150 * (1 - eps) ** 2 * mu / (eps ** 3 * d * d)
@@ -338,6 +358,18 @@ class BadInput(unittest.TestCase):
         self.assertIn("stokes", out)
         for name in ("gidaspow", "diFelice"):
             self.assertIn(name, out)
+
+    def test_force_models_refused(self):
+        cases = [("(drag lift)", ["Unknown forceModels type lift", "drag", "pressureGradient", "buoyancy"]),
+                 ("(drag drag)", ["'drag' is listed twice"]),
+                 ("(drag pressureGradient buoyancy)", ["both buoyancy and pressureGradient"])]
+        for models, needles in cases:
+            with self.subTest(models=models):
+                wd = C.prepare("packed_bed", {"constant/couplingProperties": [
+                    (r"^forceModels\s+\([^)]*\);", "forceModels %s;" % models)]})
+                out = C.run(wd, expect_fail=True)
+                for n in needles:
+                    self.assertIn(n, out)
 
     def test_cfd_step_not_a_multiple(self):
         wd = C.prepare("packed_bed", {"system/controlDict": [(r"^deltaT\s+\S+;", "deltaT 1.3e-3;")]})

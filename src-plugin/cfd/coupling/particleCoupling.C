@@ -40,10 +40,8 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
         )
     ),
     search_(mesh, polyMesh::FACE_PLANES),
-    drag_(dragModel::New(dict_)),
     voidFraction_(voidFractionModel::New(dict_, mesh, search_)),
-    dragForce_(false),
-    pressureForce_(false),
+    usesSlip_(false),
     implicit_(true),
     superficialSlip_(true),
     trilinear_(false),
@@ -59,16 +57,20 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     nCouplings_(0)
 {
     const wordList forces(dict_.get<wordList>("forceModels"));
+    forces_.setSize(forces.size());
     forAll(forces, k)
     {
-        if (forces[k] == "drag") dragForce_ = true;
-        else if (forces[k] == "pressureGradient") pressureForce_ = true;
-        else
+        for (label j = 0; j < k; ++j)
         {
-            FatalIOErrorInFunction(dict_)
-                << "unknown force model '" << forces[k]
-                << "' in forceModels (known: drag pressureGradient)" << exit(FatalIOError);
+            if (forces[j] == forces[k])
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "force model '" << forces[k] << "' is listed twice in forceModels"
+                    << exit(FatalIOError);
+            }
         }
+        forces_.set(k, forceModel::New(forces[k], dict_, mesh));
+        usesSlip_ = usesSlip_ || forces_[k].usesSlip();
     }
     implicit_ = choice("momentumCoupling", "semiImplicit", "explicit");
     superficialSlip_ = choice("slipVelocity", "superficial", "cell");
@@ -198,14 +200,25 @@ void particleCoupling::evolve
     ++nCouplings_;
 
     dem_->gather(P_);
+    locate(first);
+    voidFraction(alpha);
+    forces(Ksl, Us, fExpl, U, alphaPhi, alpha, p, rho, nu);
+    tCouple_ += wallTime() - t0;
+}
+
+
+void particleCoupling::locate(bool first)
+{
     const label n = P_.size();
     int nproc = 1, me = 0;
     MPI_Comm_size(MPI_COMM_WORLD, &nproc);
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
 
-    // locate: each walk starts from the particle's previous cell on this rank
-    labelList cell(n, -1);
-    std::vector<int> owner(n, nproc), ownerAll(n, nproc);
+    // each walk starts from the particle's previous cell on this rank
+    cell_.setSize(n);
+    cell_ = -1;
+    std::vector<int> owner(n, nproc);
+    ownerAll_.assign(n, nproc);
     const boundBox& bb = mesh_.bounds();
     for (label k = 0; k < n; ++k)
     {
@@ -220,22 +233,22 @@ void particleCoupling::evolve
             c = search_.findCell(x, seed, true);
         if (c >= 0)
         {
-            cell[k] = c;
+            cell_[k] = c;
             owner[k] = me;
             seed_[P_.tag[k]] = c;
         }
     }
-    MPI_Allreduce(owner.data(), ownerAll.data(), n, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(owner.data(), ownerAll_.data(), n, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
     label outside = 0;
     label firstOut = -1;
     for (label k = 0; k < n; ++k)
     {
-        if (ownerAll[k] == nproc)
+        if (ownerAll_[k] == nproc)
         {
             if (firstOut < 0) firstOut = k;
             ++outside;
         }
-        if (ownerAll[k] != me) cell[k] = -1;   // one rank owns a particle on a processor face
+        if (ownerAll_[k] != me) cell_[k] = -1;   // one rank owns a particle on a processor face
     }
     if (first && outside > 0)
     {
@@ -251,20 +264,29 @@ void particleCoupling::evolve
             << " force on them and no share in the void fraction" << endl;
         nOutside_ = outside;
     }
+}
 
-    // void fraction from the actual diameters
+
+void particleCoupling::voidFraction(volScalarField& alpha)
+{
+    const label n = P_.size();
+    int nproc = 1, me = 0;
+    MPI_Comm_size(MPI_COMM_WORLD, &nproc);
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+
+    // from the actual diameters
     scalarField Vs(mesh_.nCells(), 0.0);
     DynamicList<label> cs;
     DynamicList<scalar> vs;
     scalar pv = 0;
     for (label k = 0; k < n; ++k)
     {
-        if (ownerAll[k] == nproc) continue;
-        if (ownerAll[k] == me) pv += ::mcg::voidfraction::sphere_volume(P_.d[k]);
+        if (ownerAll_[k] == nproc) continue;
+        if (ownerAll_[k] == me) pv += ::mcg::voidfraction::sphere_volume(P_.d[k]);
         cs.clear();
         vs.clear();
         const point x(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
-        voidFraction_->share(x, P_.d[k], cell[k], cs, vs);
+        voidFraction_->share(x, P_.d[k], cell_[k], cs, vs);
         forAll(cs, q) Vs[cs[q]] += vs[q];
     }
     const scalarField& V = mesh_.V();
@@ -291,11 +313,21 @@ void particleCoupling::evolve
             << clipped << " cell(s)" << endl;
         nClipped_ = clipped;
     }
+}
 
-    // forces on the particles and the fluid's momentum source
-    tmp<volVectorField> tgradp;
-    if (pressureForce_) tgradp = fvc::grad(p);
-    const scalar mu = rho*nu;
+
+void particleCoupling::forces
+(
+    volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl, const volVectorField& U,
+    const surfaceScalarField& alphaPhi, const volScalarField& alpha, const volScalarField& p,
+    scalar rho, scalar nu
+)
+{
+    const label n = P_.size();
+    const scalarField& V = mesh_.V();
+    const fluidState fluid{U, alpha, p, rho, nu};
+    forAll(forces_, m) forces_[m].prepare(fluid);
+
     // the fluid velocity the drag sees. 'cell': the solver's cell value, reconstructed from the
     // interstitial face fluxes alphaPhi/alpha_f; where the void fraction jumps between the two
     // faces of a cell (a bed on the inlet, the bed surface) that value is biased (a bed cell of
@@ -304,48 +336,62 @@ void particleCoupling::evolve
     // divided by the cell's eps. The fluid's implicit source is shifted by the same difference,
     // so that in a steady state it is exactly minus the drag on the particles.
     tmp<volVectorField> tUf;
-    if (superficialSlip_ && dragForce_) tUf = fvc::reconstruct(alphaPhi)/alpha;
+    if (superficialSlip_ && usesSlip_) tUf = fvc::reconstruct(alphaPhi)/alpha;
     const volVectorField& Uf = tUf.valid() ? tUf() : U;
     force_.assign(3*size_t(n), 0.0);
     Ksl.primitiveFieldRef() = 0;
     Us.primitiveFieldRef() = Zero;
     fExpl.primitiveFieldRef() = Zero;
-    vector sumDrag(Zero);
+    vector sumCoupled(Zero);
+    particleSample s;
+    s.rho = rho;
+    s.mu = rho*nu;
     for (label k = 0; k < n; ++k)
     {
-        const label c = cell[k];
+        const label c = cell_[k];
         if (c < 0) continue;
-        const vector v(P_.v[3*k], P_.v[3*k + 1], P_.v[3*k + 2]);
-        vector F(Zero);
-        if (dragForce_)
+        s.cell = c;
+        s.x = point(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
+        s.v = vector(P_.v[3*k], P_.v[3*k + 1], P_.v[3*k + 2]);
+        s.d = P_.d[k];
+        s.dp = P_.dp[k];
+        s.l = P_.l[k];
+        s.vol = P_.vol[k];
+        // 'trilinear': eps and the fluid velocity at the particle's position, between the cell
+        // centres (the bed surface: a particle low in a half-filled cell sees the denser cell
+        // below it)
+        vector Up(Zero);
+        if (usesSlip_)
         {
-            // 'trilinear': eps and the fluid velocity at the particle's position, between the
-            // cell centres (the bed surface: a particle low in a half-filled cell sees the
-            // denser cell below it)
-            const point xp(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
-            const vector Up(trilinear_ ? interpolate(Uf.primitiveField(), c, xp) : Uf[c]);
-            const scalar ap
-            (
-                trilinear_ ? max(alphaMin_, min(scalar(1), interpolate(alpha.primitiveField(), c, xp))) : alpha[c]
-            );
-            const vector ur(Up - v);
-            const scalar K = drag_->K(P_.vol[k], P_.dp[k], ap, rho, mu, mag(ur));
-            const vector Fd(K*ur);
-            F += Fd;
-            sumDrag += Fd;
-            if (implicit_)
+            Up = trilinear_ ? interpolate(Uf.primitiveField(), c, s.x) : Uf[c];
+            s.eps = trilinear_ ? max(alphaMin_, min(scalar(1), interpolate(alpha.primitiveField(), c, s.x))) : alpha[c];
+            s.slip = Up - s.v;
+        }
+        else
+        {
+            s.eps = alpha[c];
+            s.slip = Zero;
+        }
+        vector F(Zero);
+        forAll(forces_, m)
+        {
+            scalar K = 0;
+            const vector Fm(forces_[m].force(s, K));
+            F += Fm;
+            if (!forces_[m].coupled()) continue;
+            sumCoupled += Fm;
+            if (implicit_ && K > 0)
             {
                 Ksl[c] += K/(rho*V[c]);
                 // the shift U - Up makes the fluid's implicit source, -Ksl (U - Us), equal to
-                // minus this drag in a steady state
-                Us[c] += K*(v + U[c] - Up)/(rho*V[c]);
+                // minus this force in a steady state
+                Us[c] += K*(s.v + U[c] - Up)/(rho*V[c]);
             }
             else
             {
-                fExpl[c] -= Fd/(rho*V[c]);
+                fExpl[c] -= Fm/(rho*V[c]);
             }
         }
-        if (pressureForce_) F -= P_.vol[k]*rho*tgradp()[c];
         for (int d = 0; d < 3; ++d) force_[3*k + d] = F[d];
     }
     forAll(Ksl, c)
@@ -358,14 +404,13 @@ void particleCoupling::evolve
     MPI_Allreduce(MPI_IN_PLACE, force_.data(), 3*n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     dem_->set_forces(force_);
 
-    particleDrag_ = returnReduce(sumDrag, sumOp<vector>());
+    particleDrag_ = returnReduce(sumCoupled, sumOp<vector>());
     vector src(Zero);
     forAll(V, c)
     {
         src += implicit_ ? vector(-Ksl[c]*(U[c] - Us[c])*rho*V[c]) : vector(fExpl[c]*rho*V[c]);
     }
     fluidSource_ = returnReduce(src, sumOp<vector>());
-    tCouple_ += wallTime() - t0;
 }
 
 

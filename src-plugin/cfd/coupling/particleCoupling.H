@@ -4,24 +4,27 @@
   Reads constant/couplingProperties:
       liggghtsScript      in.liggghts;       // the DEM input (relative to the case)
       liggghtsArguments   ("-var" "size" "small"); // optional command-line arguments (strings)
-      dragModel           gidaspow;          // run-time selectable
+      forceModels         (drag pressureGradient);  // forceModel.H: drag, pressureGradient, buoyancy
+      dragModel           gidaspow;          // the law of 'drag': gidaspow | diFelice
       voidFractionModel   porousCube;        // centre | divided | porousCube
-      forceModels         (drag pressureGradient);
       momentumCoupling    semiImplicit;      // or explicit
       alphaMin            0.3;               // floor of the void fraction
 
   Each CFD step: the DEM runs deltaT / dt_DEM steps (an integer, checked) with the fluid
-  forces of the last coupling held; then the particles are gathered, located (each walk
-  starts from the particle's previous cell), the void fraction is built from their actual
-  diameters, and the forces on them (drag with volume-based CG scaling, pressure gradient)
-  and the momentum source of the fluid are computed from the current fluid state.
+  forces of the last coupling held; then the coupling, in three parts:
+    locate        the particles are gathered and located (each walk starts from the
+                  particle's previous cell; one rank owns each particle);
+    voidFraction  the void fraction from their actual diameters;
+    forces        each force model on each particle (drag with volume-based CG scaling,
+                  pressure gradient, ...), and the momentum source of the fluid from the
+                  coupled ones, all from the current fluid state.
 \*---------------------------------------------------------------------------*/
 #ifndef mcgParticleCoupling_H
 #define mcgParticleCoupling_H
 
 #include "fvCFD.H"
 #include "meshSearch.H"
-#include "dragModel.H"
+#include "forceModel.H"
 #include "voidFractionModel.H"
 #include "liggghts_bridge.h"
 
@@ -38,10 +41,9 @@ class particleCoupling
     const fvMesh& mesh_;
     IOdictionary dict_;
     meshSearch search_;
-    autoPtr<dragModel> drag_;
     autoPtr<voidFractionModel> voidFraction_;
-    bool dragForce_;
-    bool pressureForce_;
+    PtrList<forceModel> forces_;    // in the order of forceModels
+    bool usesSlip_;                 // a model reads the slip velocity (drag)
     bool implicit_;
     bool superficialSlip_;  // slip from the superficial face fluxes (see evolve)
     bool trilinear_;        // eps and fluid velocity interpolated to the particle (see evolve)
@@ -52,6 +54,8 @@ class particleCoupling
     ::mcg::cfd::ParticleSet P_;
     std::unordered_map<long, label> seed_;
     std::vector<double> force_;
+    labelList cell_;                // per gathered particle: its cell on this rank (-1: not here)
+    std::vector<int> ownerAll_;     // per gathered particle: the rank that owns it (nproc: none)
     label nOutside_;
     label nClipped_;
     vector particleDrag_;   // total drag on the particles at the last coupling [N]
@@ -69,6 +73,16 @@ class particleCoupling
     //  missing neighbour (boundary, processor boundary) repeats the cell's own value
     template<class Type>
     Type interpolate(const UList<Type>& f, label c, const point& x) const;
+
+    //- the three parts of a coupling (see the top of this file)
+    void locate(bool first);
+    void voidFraction(volScalarField& alpha);
+    void forces
+    (
+        volScalarField& Ksl, volVectorField& Us, volVectorField& fExpl, const volVectorField& U,
+        const surfaceScalarField& alphaPhi, const volScalarField& alpha, const volScalarField& p,
+        scalar rho, scalar nu
+    );
 
 public:
     explicit particleCoupling(const fvMesh& mesh);

@@ -1,0 +1,26 @@
+/* liggghts-mcg: force model 'drag'. GPL-2.0-or-later. */
+#include "dragForce.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace mcg
+{
+
+defineTypeNameAndDebug(dragForce, 0);
+addToRunTimeSelectionTable(forceModel, dragForce, dictionary);
+
+dragForce::dragForce(const dictionary& dict, const fvMesh& mesh, const word& name)
+:
+    forceModel(dict, mesh, name),
+    law_(dragModel::New(dict))
+{}
+
+vector dragForce::force(const particleSample& s, scalar& K) const
+{
+    K = law_->K(s.vol, s.dp, s.eps, s.rho, s.mu, mag(s.slip));
+    return K*s.slip;
+}
+
+} // namespace mcg
+} // namespace Foam
