@@ -7,7 +7,8 @@
   run_wurster.py --continue --out DIR [--tend T]     continue a run from its last checkpoint
 
 The case folder (default out/wurster-<size>-<mode>...) receives the mesh, fields and DEM walls
-from scripts/make_wurster.py, the solver dictionaries, the LIGGGHTS input of the example and
+from scripts/make_wurster.py, the dictionaries of the template examples/wurster_coater/case/ (the
+run's values set with foamDictionary), the LIGGGHTS input of the example and
 constant/couplingProperties, which passes the -var settings to LIGGGHTS. Results land in the
 case folder: wurster.txt (time series), res.*.dump (residence records at the window's end),
 snap.*.dump, log.mcgDEMFoam (time shares). scripts/wurster_post.py reads them.
@@ -20,7 +21,6 @@ are dropped, the mass counted up the tube so far is carried on, and the run goes
 its wall time in continuations.txt.
 """
 import glob
-import re
 import argparse
 import os
 import shutil
@@ -30,7 +30,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 import progress  # noqa: E402  (scripts/, beside this file)
-from mcgtools import mpi_launcher  # noqa: E402
+from mcgtools import foam, mpi_launcher  # noqa: E402
 EXAMPLE = os.path.join(ROOT, "examples", "wurster_coater")
 
 # reconstructed dimensions (see examples/wurster_coater/README.md)
@@ -50,12 +50,10 @@ SIZES = {
               "--fill", "0.1", "--refine-zone", "0.12", "0.1", "--count-height", "0.1"],
 }
 
-DT_DEM = 2e-6
-AIR_RHO, AIR_MU = 1.225, 1.7894e-5
+DT_DEM = 2e-6  # the DEM step of in.wurster; the CFD step is 100 of them (case/system/controlDict)
 
 
-def foam(cls, obj, body):
-    return "FoamFile { version 2.0; format ascii; class %s; object %s; }\n%s" % (cls, obj, body)
+TEMPLATE = os.path.join(EXAMPLE, "case")  # the OpenFOAM dictionaries; run-specific entries set below
 
 
 def write_case(a, extra):
@@ -71,74 +69,46 @@ def write_case(a, extra):
         sys.exit(p.returncode)
     for f in ("in.wurster", "mode.nocg.in", "mode.cg.in", "mode.mcg.in"):
         shutil.copy(os.path.join(EXAMPLE, f), wd)
+    # the template's dictionaries beside the generated mesh and fields, then this run's values
+    shutil.copytree(TEMPLATE, wd, dirs_exist_ok=True)
     sysd, cst = os.path.join(wd, "system"), os.path.join(wd, "constant")
-    os.makedirs(sysd, exist_ok=True)
-    dtc = 100 * DT_DEM
-    open(os.path.join(sysd, "controlDict"), "w").write(foam("dictionary", "controlDict", """
-application mcgDEMFoam; startFrom latestTime; startTime 0; stopAt endTime; endTime %g; deltaT %g;
-writeControl runTime; writeInterval %g; purgeWrite 2; writeFormat binary; writePrecision 8;
-timeFormat general; runTimeModifiable false;
-functions
-{
-    dp { type surfaceFieldValue; libs ("libfieldFunctionObjects.so"); regionType patch; name plate2;
-         operation areaAverage; fields (p); writeFields false; writeControl timeStep; writeInterval 50; log false; }
-}
-""" % (a.tend, dtc, a.write)))
-    open(os.path.join(sysd, "fvSchemes"), "w").write(foam("dictionary", "fvSchemes", """
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes
-{
-    default none;
-    div(alphaPhi,U) Gauss limitedLinearV 1;
-    div(((voidfraction*nuEff)*dev2(T(grad(U))))) Gauss linear;
-    div(alphaPhi,k) Gauss upwind;
-    div(alphaPhi,epsilon) Gauss upwind;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-"""))
-    open(os.path.join(sysd, "fvSolution"), "w").write(foam("dictionary", "fvSolution", """
-solvers
-{
-    p { solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0.01; }
-    pFinal { $p; relTol 0; }
-    "(U|k|epsilon)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0.1; }
-    "(U|k|epsilon)Final" { $U; relTol 0; }
-}
-PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; momentumPredictor yes; }
-"""))
-    open(os.path.join(sysd, "decomposeParDict"), "w").write(foam("dictionary", "decomposeParDict",
-                                                                 "numberOfSubdomains %d;\nmethod scotch;\n" % a.np))
-    open(os.path.join(cst, "transportProperties"), "w").write(foam("dictionary", "transportProperties",
-        "transportModel Newtonian;\nnu %.6g;   // air: mu %g Pa s\nrho %g;\n" % (AIR_MU / AIR_RHO, AIR_MU, AIR_RHO)))
-    turb = "simulationType RAS;\nRAS { RASModel kEpsilon; turbulence on; printCoeffs on; }\n" if a.turbulence == "kEpsilon" \
-        else "simulationType laminar;\n"
-    open(os.path.join(cst, "turbulenceProperties"), "w").write(foam("dictionary", "turbulenceProperties", turb))
-    open(os.path.join(cst, "g"), "w").write(foam("uniformDimensionedVectorField", "g",
-                                                 "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n"))
+    cd = os.path.join(sysd, "controlDict")
+    foam.set_entry(cd, "endTime", "%g" % a.tend)
+    foam.set_entry(cd, "deltaT", "%g" % (100 * DT_DEM))
+    foam.set_entry(cd, "writeInterval", "%g" % a.write)
+    foam.set_entry(os.path.join(sysd, "decomposeParDict"), "numberOfSubdomains", str(a.np))
+    foam.set_entry(os.path.join(cst, "turbulenceProperties"), "simulationType",
+                   "RAS" if a.turbulence == "kEpsilon" else "laminar")
     var = [("mode", a.mode), ("l", a.l), ("lmid", a.lmid), ("lmin", a.lmin), ("law", a.law), ("tw0", a.tw0),
            ("tw1", a.tw1), ("out", "."), ("tsettle", a.tsettle)]
     sets = [tuple(s.split("=", 1)) for s in a.set]
     var = [(k, v) for k, v in var if k not in dict(sets)] + sets  # --set overrides
-    args = " ".join('"-var" "%s" "%s"' % (k, v) for k, v in var)
-    open(os.path.join(cst, "couplingProperties"), "w").write(foam("dictionary", "couplingProperties", """
-liggghtsScript      in.wurster;
-liggghtsArguments   ("-echo" "none" %s);
-dragModel           gidaspow;
-voidFractionModel   porousCube;
-forceModels         (drag pressureGradient);
-momentumCoupling    semiImplicit;
-alphaMin            0.3;
-""" % args))
+    cp = os.path.join(cst, "couplingProperties")
+    words = foam.string_list(foam.get_entry(cp, "liggghtsArguments"))
+    for k, v in var:
+        words += ["-var", k, str(v)]
+    foam.set_entry(cp, "liggghtsArguments", foam.to_string_list(words))
     return wd
+
+
+def liggghts_vars(wd):
+    """the -var settings a case passes to LIGGGHTS (its couplingProperties), in order, and the
+    other words of liggghtsArguments"""
+    words = foam.string_list(foam.get_entry(os.path.join(wd, "constant", "couplingProperties"), "liggghtsArguments"))
+    var, rest, k = [], [], 0
+    while k < len(words):
+        if words[k] == "-var" and k + 2 < len(words):
+            var.append((words[k + 1], words[k + 2]))
+            k += 3
+        else:
+            rest.append(words[k])
+            k += 1
+    return var, rest
 
 
 def case_tsettle(wd):
     """the DEM-only pour time [s] a case was written with (its couplingProperties)"""
-    m = re.search(r'"-var" "tsettle" "([^"]+)"', open(os.path.join(wd, "constant", "couplingProperties")).read())
-    return float(m.group(1)) if m else 0.2
+    return float(dict(liggghts_vars(wd)[0]).get("tsettle", 0.2))
 
 
 def latest_checkpoint(wd, tsettle, older_than=0.0):
@@ -168,7 +138,6 @@ def continue_run(a):
     if not wd or not os.path.exists(os.path.join(wd, "constant", "couplingProperties")):
         sys.exit("run_wurster: --continue needs --out, the folder of an earlier run")
     cp = os.path.join(wd, "constant", "couplingProperties")
-    text = open(cp).read()
     found = latest_checkpoint(wd, case_tsettle(wd))
     if not found:
         sys.exit("run_wurster: no OpenFOAM time folder in %s has its LIGGGHTS restart (restart/wurster.<step>.restart)" % wd)
@@ -182,11 +151,9 @@ def continue_run(a):
     mup0 = float(last[-1].split()[1]) if last else 0.0
     # (the mass counted so far is not passed on: fix massflow/mesh restores its count from the
     # restart file; an older run's mup0 setting is dropped)
-    for k in ("cont", "restartfile", "mup0"):
-        text = re.sub(r' "-var" "%s" "[^"]*"' % k, "", text)
-    extra = ' "-var" "cont" "1" "-var" "restartfile" "%s"' % rfile
-    text = re.sub(r'(liggghtsArguments\s*\([^)]*)\)', lambda mm: mm.group(1) + extra + ")", text)
-    open(cp, "w").write(text)
+    var, rest = liggghts_vars(wd)
+    var = [(k, v) for k, v in var if k not in ("cont", "restartfile", "mup0")] + [("cont", "1"), ("restartfile", rfile)]
+    foam.set_entry(cp, "liggghtsArguments", foam.to_string_list(rest + [w for k, v in var for w in ("-var", k, v)]))
     # later OpenFOAM times (written after the checkpoint without a restart) are removed
     for d in os.listdir(wd):
         try:
@@ -194,11 +161,8 @@ def continue_run(a):
                 shutil.rmtree(os.path.join(wd, d))
         except ValueError:
             pass
-    cd = os.path.join(wd, "system", "controlDict")
-    c = open(cd).read()
     if a.tend:
-        c = re.sub(r"endTime [^;]+;", "endTime %g;" % a.tend, c)
-    open(cd, "w").write(c)
+        foam.set_entry(os.path.join(wd, "system", "controlDict"), "endTime", "%g" % a.tend)
     print("run_wurster: continuing %s from t = %s (%s), mass up the tube so far %.6g kg" % (wd, tname, os.path.basename(rfile), mup0))
     return solve(wd, a.np, append=True)
 
@@ -214,8 +178,7 @@ def solve(wd, np_, append=False):
         cmd = mpi_launcher(np_) + cmd + ["-parallel"]
     # the solver's output streams to log.mcgDEMFoam; progress (fluid time of endTime, time
     # left) every 30 s, in place on a terminal
-    m = re.search(r"endTime\s+([^;]+);", open(os.path.join(wd, "system", "controlDict")).read())
-    total = float(m.group(1)) if m else None
+    total = float(foam.get_entry(os.path.join(wd, "system", "controlDict"), "endTime"))
     rc, wall = progress.run(cmd, wd, os.path.join(wd, "log.mcgDEMFoam"), "mcgDEMFoam " + os.path.basename(wd),
                             total=total, env=env, append=append)
     with open(os.path.join(wd, "continuations.txt"), "a" if append else "w") as f:
