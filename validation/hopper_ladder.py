@@ -82,7 +82,7 @@ def _run(case, v, args, name, extra):
     # -echo screen: the streamed output carries each run's planned length for the progress report
     cmd = [args.bin, "-in", case.script, "-echo", "screen", "-log", os.path.join(out, "log.liggghts"),
            "-var", "out", out, "-var", "tend", str(args.tend), "-var", "size", "small"]
-    for k, val in list(v.var.items()) + list(extra.items()):
+    for k, val in list(v.var.items()) + list(extra.items()) + [tuple(kv.split("=", 1)) for kv in args.var]:
         cmd += ["-var", k, val]
     if args.np > 1:
         cmd = mpi_launcher(args.np) + cmd
@@ -381,7 +381,13 @@ def main(case, argv=None):
     ap.add_argument("--seeds", type=int, metavar="N",
                     help="run and collect only the first N seeds of each variant with seeds (default: all)")
     ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts")))
+    ap.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                    help="another input variable for every run (e.g. nsnap=30 for more snapshots); "
+                         "it does not change the variant or its folder")
     args = ap.parse_args(argv)
+    for kv in args.var:
+        if "=" not in kv or not kv.split("=", 1)[0]:
+            sys.exit("--var takes NAME=VALUE, got %r" % kv)
     if args.seeds is not None and args.seeds < 1:
         sys.exit("--seeds needs at least 1")
     known = [v.name for v in case.variants]
