@@ -75,6 +75,11 @@ mcg_integration_test(balance.gas test_balance Gas)
 mcg_integration_test(balance.discharge test_balance Discharge)
 mcg_integration_test(balance.bad_input test_balance BadInput)
 
+# the longest DEM tests first (seconds on one core; see the CFD tests below)
+set_tests_properties(mcg.refine_dense_bed PROPERTIES COST 400)
+set_tests_properties(example.conical_hopper PROPERTIES COST 300)
+set_tests_properties(example.rectangular_hopper PROPERTIES COST 200)
+
 # tests that start MPI ranks hold that many cores, so that CTest -j N does not stack them on
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
@@ -108,4 +113,9 @@ if(MCG_HAVE_CFD)
   mcg_cfd_test(example.wurster_short_run ShortRun test_wurster)
   mcg_cfd_test(example.wurster_continue Continue test_wurster)
   set_tests_properties(cfd.packed_bed PROPERTIES PROCESSORS 2)
+  # the longest tests first (seconds on one core of the 2-core machine; CTest starts the
+  # highest cost first when it has no timings of its own, as on a fresh clone)
+  set_tests_properties(cfd.fluidised_bed PROPERTIES COST 600)
+  set_tests_properties(cfd.fluidised_bed_gas PROPERTIES COST 350)
+  set_tests_properties(example.wurster_continue PROPERTIES COST 120)
 endif()

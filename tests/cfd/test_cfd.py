@@ -244,7 +244,7 @@ def fit_quadratic(points):
 
 
 class FluidBed:
-    """A bed of 1 mm glass spheres in a 20 x 20 mm column (tests/cfd/cases/fluidised_bed), the
+    """A bed of 1 mm glass spheres in a 12 x 12 mm column (tests/cfd/cases/fluidised_bed), the
     inlet velocity ramped from 0 to U_hold over 0.6 s and held. Below fluidisation the pressure
     drop follows the fixed bed, above it equals the bed's buoyant weight per area. Measured: the
     plateau (mean over a window of the hold), and U_mf where the fixed-bed fit meets it.
@@ -252,7 +252,7 @@ class FluidBed:
     acceleration during the ramp as the constant c (in water rho dU/dt sum h/eps, 3 % of the
     weight; in air nothing), so that a U + b U^2 is the steady fixed-bed drop."""
 
-    A, H, RHOP = 4e-4, 0.08, 2500.0
+    A, H, RHOP = 1.44e-4, 0.08, 2500.0
 
     def run_bed(self, l, rho, nu, uhold, fit, lattice, window):
         edits = {"in.liggghts": [(r"^variable l   index 1", "variable l   index %d" % l),
@@ -260,9 +260,9 @@ class FluidBed:
         if rho != 1000.0:
             edits["constant/transportProperties"] = [(r"^nu .*", "nu %g;" % nu), (r"^rho .*", "rho %g;" % rho)]
             edits["0/U"] = [(r"\(0.6 \(0 0 0.03\)\) \(10 \(0 0 0.03\)\)", "(0.6 (0 0 %g)) (10 (0 0 %g))" % (uhold, uhold))]
-        if window[1] != 2.4:
-            edits["system/controlDict"] = [(r"^endTime         2.4;", "endTime %g;" % window[1]),
-                                           (r"^writeInterval   2.4;", "writeInterval %g;" % window[1])]
+        if window[1] != 1.8:
+            edits["system/controlDict"] = [(r"^endTime         1.8;", "endTime %g;" % window[1]),
+                                           (r"^writeInterval   1.8;", "writeInterval %g;" % window[1])]
         wd = C.prepare("fluidised_bed", edits)
         out = C.run(wd, timeout=3600)
         m = re.search(r"bed mass (\S+) kg in (\d+) grains of factor \S+, top (\S+) m", out)
@@ -291,11 +291,11 @@ class FluidisedBed(FluidBed, unittest.TestCase):
     are the same simple cubic lattice (porosity 1 - pi/6, the same void fraction in every cell),
     made of l = 1 or of l = 2 grains (volume-based CG scaling): the beds differ in their grains
     only. The lattice lifts at U_mf and breaks up within about 0.5 s of the ramp's end (the
-    l = 2 bed, 1000 grains, with swings of 8 % of the weight); the plateau is the mean over
-    1.2-2.4 s."""
+    l = 2 bed, 360 grains, swings by some per cent of the weight); the plateau is the mean over
+    1.2-1.8 s."""
 
     def test_fluidisation_and_cg_equivalence(self):
-        water = dict(rho=1000.0, nu=1e-6, uhold=0.03, fit=(0.002, 0.008), lattice=1, window=(1.2, 2.4))
+        water = dict(rho=1000.0, nu=1e-6, uhold=0.03, fit=(0.002, 0.008), lattice=1, window=(1.2, 1.8))
         r1 = self.run_bed(1, **water)
         r2 = self.run_bed(2, **water)
         for r in (r1, r2):
@@ -311,20 +311,21 @@ class FluidisedBed(FluidBed, unittest.TestCase):
 
 
 class FluidisedBedGas(FluidBed, unittest.TestCase):
-    """Air (rho 1.2, mu 1.8e-5), 9.5 g poured at random, inlet to 0.9 m/s (1.5 U_mf): in this
-    column of 5 x 5 cells the gas-fluidised bed slugs (the pressure drop swings by 15 % of the
+    """Air (rho 1.2, mu 1.8e-5), 3.42 g poured at random, inlet to 0.9 m/s (1.5 U_mf): in this
+    column of 3 x 3 cells the gas-fluidised bed slugs (the pressure drop swings by 15 % of the
     weight) and falls back on the plate, which then carries part of its weight."""
 
     def test_gas_fluidisation(self):
         r = self.run_bed(1, rho=1.2, nu=1.5e-5, uhold=0.9, fit=(0.1, 0.35), lattice=0, window=(0.7, 1.2))
-        # KNOWN GAP in gas: the plateau is 0.93 of the buoyant weight per area (0.957 at 1.2 m/s):
+        # KNOWN GAP in gas: the plateau is 0.92 of the buoyant weight per area (0.957 at 1.2 m/s
+        # in the earlier 5 x 5 cell column):
         # the slugging bed rests on the plate part of the time, the grains in its partly filled
         # surface cells then getting 0.35-0.76 of their weight from the fluid (measured per
         # layer). Bounded so that a broken drag or pressure force (a factor) fails. The water
         # bed above, which fluidises homogeneously, meets 3 %.
         self.assertGreater(r["plateau"] / r["weight"], 0.9)
         self.assertLess(r["plateau"] / r["weight"], 1.03)
-        # U_mf against Ergun at the poured bed's porosity (measured 0.594 against 0.597 m/s)
+        # U_mf against Ergun at the poured bed's porosity (measured 0.619 against 0.626 m/s)
         self.assertLess(abs(r["umf"] / r["umf_ergun"] - 1), 0.03)
 
 
