@@ -54,8 +54,11 @@ class RectangularHopper(unittest.TestCase):
 class ConicalHopper(unittest.TestCase):
     def test_mcg_refines_before_the_orifice(self):
         """a short MCG 8/4/2 discharge: grains reach the orifice only at the finest level,
-        and the counted mass equals the mass that left the hopper"""
-        out, text = conical("mode", "mcg", "tfill", "0.12", "tend", "0.06")
+        and the counted mass equals the mass that left the hopper. The zones sit low (12 and
+        5 mm above the orifice entrance; the accuracy is the ladder's business, not this
+        test's), so that most of the bed stays coarse: at the example's 30 / 15 mm nearly all of it is
+        refined to 35,000 entities and the run takes 7-14 minutes"""
+        out, text = conical("mode", "mcg", "tfill", "0.12", "tend", "0.06", "z1", "0.012", "z2", "0.005")
         self.assertNotIn("ERROR", text)
         self.assertNotIn("entities lost", text)
         rows = H.read_table(os.path.join(out, "discharge.txt"))

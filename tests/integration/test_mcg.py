@@ -98,7 +98,7 @@ def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
 class RefineDenseBed(unittest.TestCase):
     """Hard case 1: refine every grain of a dense settled bed at once."""
 
-    def run_case(self, threshold, mesh=False, rule=None):
+    def run_case(self, threshold, mesh=False, rule=None, steps=40000):
         s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh, rule=rule) + \
             fill(0.002, 0.3, 0.001, 0.039, seed_k=0)
         s += """
@@ -112,8 +112,8 @@ fix  m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.
 region everything block INF INF INF INF INF INF units box
 fix ref all mcg/refine region everything target 1 every 100
 fix track all ave/time 10 1 10 v_etot c_dmax f_cg[6] f_cg[9] file track.txt
-run 80000
-""" + STATE.format(tag="after") + 'print "MCG work $(f_cg[10]) $(f_cg[9])"\n'
+run {steps}
+""".format(steps=steps) + STATE.format(tag="after") + 'print "MCG work $(f_cg[10]) $(f_cg[9])"\n'
         wd, out = H.run(s, files={"floor.stl": floor_stl(0.012, 0.012)} if mesh else None)
         b, a = state(out, "before"), state(out, "after")
         a["work"], a["ratio"] = H.marked(out, "work")
@@ -122,7 +122,12 @@ run 80000
         return b, a, phi, tr
 
     def check(self, threshold, mesh=False, rule=None, waiting=0.0):
-        b, a, phi, tr = self.run_case(threshold, mesh, rule)
+        """steps after the refinement: at the cap 0.1 % the children have grown after about
+        20,000 (0.06 s) and the bed is at rest (kinetic energy below 1e-3 of its peak) by
+        25,000: 40,000; at 1.5 % growth stirs the bed for longer (the relax rule's kinetic
+        energy is still 0.04 of its peak after 40,000): 80,000"""
+        steps = 40000 if threshold < 0.005 else 80000
+        b, a, phi, tr = self.run_case(threshold, mesh, rule, steps)
         self.assertGreaterEqual(phi, 0.58, "bed not dense enough for the hard case")
         # every grain refined into 8, nothing lost, mass and represented count exact
         self.assertEqual(a["n"], 8 * b["n"])
