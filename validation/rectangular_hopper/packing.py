@@ -4,9 +4,10 @@ and the order the refinement pattern leaves, by height, averaged over the snapsh
 window.
 
   validation/rectangular_hopper/packing.py RUN_DIR [RUN_DIR ...] [--t0 0.1] [--t1 0.3]
-        [--zmax 0.04] [--dz 0.0025] [--csv packing.csv] [--png packing.png]
+        [--zmax 0.04] [--dz 0.0025] [--x0 0 --x1 0.04] [--csv packing.csv] [--png packing.png]
 
-Per height bin (the full width 0 < x < W, the whole periodic depth):
+Per height bin (across x0 < x < x1, default the full width; --x0 0.015 --x1 0.025 is the
+column above the slot; the whole periodic depth):
 - solid fraction: the exact volume of every sphere's part inside the bin (sphere-slab
   intersection), over the bin's volume;
 - axis alignment: the share of the contacts between entities of the same factor (centre
@@ -62,10 +63,10 @@ def slab_volume(z, r, z0, z1):
     return below_top - below_bot
 
 
-def aligned_share(x, y, z, r, l, zlo, zhi, cos_tol=math.cos(math.radians(10))):
+def aligned_share(x, y, z, r, l, zlo, zhi, x0, x1, cos_tol=math.cos(math.radians(10))):
     """contacts between entities of the same factor, the first with its centre in [zlo, zhi)
-    and the second anywhere: (count, aligned count)"""
-    m = np.where((z >= zlo) & (z < zhi) & (x > 0) & (x < W))[0]
+    and x0 < x < x1, the second anywhere: (count, aligned count)"""
+    m = np.where((z >= zlo) & (z < zhi) & (x > x0) & (x < x1))[0]
     if len(m) < 2:
         return 0, 0
     near = np.where((z >= zlo - 2 * r.max()) & (z < zhi + 2 * r.max()))[0]
@@ -87,7 +88,7 @@ def aligned_share(x, y, z, r, l, zlo, zhi, cos_tol=math.cos(math.radians(10))):
     return tot, al
 
 
-def analyse(run, t0, t1, zmax, dz, dt):
+def analyse(run, t0, t1, zmax, dz, dt, x0=0.0, x1=W):
     step0 = opening_step(run)
     snaps = sorted(glob.glob(os.path.join(run, "snap.*.dump")), key=lambda f: int(f.split(".")[-2]))
     use = [f for f in snaps if t0 - 1e-9 <= (int(f.split(".")[-2]) - step0) * dt <= t1 + 1e-9]
@@ -102,11 +103,13 @@ def analyse(run, t0, t1, zmax, dz, dt):
         a = read_dump(f)
         x, y, z, r = a["x"], a["y"], a["z"], a["radius"]
         l = a.get("f_cgFactor", np.ones_like(r))
-        inside = (x > 0) & (x < W)
+        # centres in the band (a sphere cut by the band's sides counts whole: the error is
+        # the band's edge effect, small for a band of several diameters)
+        inside = (x > x0) & (x < x1)
         for k in range(nb):
             v = slab_volume(z[inside], r[inside], edges[k], edges[k + 1]).sum()
-            phi[k] += v / (W * DEPTH * dz)
-            c, al_ = aligned_share(x, y, z, r, l, edges[k], edges[k + 1])
+            phi[k] += v / ((x1 - x0) * DEPTH * dz)
+            c, al_ = aligned_share(x, y, z, r, l, edges[k], edges[k + 1], x0, x1)
             cnt[k] += c
             ali[k] += al_
     phi /= len(use)
@@ -121,6 +124,8 @@ def main(argv=None):
     p.add_argument("--zmax", type=float, default=0.04)
     p.add_argument("--dz", type=float, default=0.0025)
     p.add_argument("--dt", type=float, default=3.2e-6, help="time step of the runs (the example's for l = 1)")
+    p.add_argument("--x0", type=float, default=0.0, help="the band across the box [m]")
+    p.add_argument("--x1", type=float, default=W)
     p.add_argument("--csv")
     p.add_argument("--png")
     a = p.parse_args(argv)
@@ -128,7 +133,7 @@ def main(argv=None):
     res = {}
     for run in a.runs:
         name = os.path.basename(os.path.normpath(run))
-        edges, phi, al, cnt, ns = analyse(run, a.t0, a.t1, a.zmax, a.dz, a.dt)
+        edges, phi, al, cnt, ns = analyse(run, a.t0, a.t1, a.zmax, a.dz, a.dt, a.x0, a.x1)
         res[name] = (edges, phi, al)
         print("%s: %d snapshots in %g..%g s" % (name, ns, a.t0, a.t1))
         print("  z [mm]      solid fraction   axis-aligned same-factor contacts (contacts per snapshot)")
