@@ -55,7 +55,7 @@ VARIANTS = [
         grule="relax"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
     # the relax rule's growth rate beside its default 0.1 % of the diameter per collision time
-    mcg("mcg421_rate03", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%", seeds=SEEDS[:1],
+    mcg("mcg421_rate03", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%", seeds=SEEDS,
         grule="relax", grate="0.0003"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
