@@ -126,6 +126,8 @@ def main(argv=None):
     p.add_argument("--dt", type=float, default=3.2e-6, help="time step of the runs (the example's for l = 1)")
     p.add_argument("--x0", type=float, default=0.0, help="the band across the box [m]")
     p.add_argument("--x1", type=float, default=W)
+    p.add_argument("--zones", type=float, nargs="*", default=[0.01, 0.02],
+                   help="refinement zone heights to mark on the figure [m] (the example's z2, z1)")
     p.add_argument("--csv")
     p.add_argument("--png")
     a = p.parse_args(argv)
@@ -156,12 +158,16 @@ def main(argv=None):
             zc = 0.5e3 * (edges[1:] + edges[:-1])
             ax[0].plot(phi, zc, "o-", label=name)
             ax[1].plot(al, zc, "o-", label=name)
+        for zz in a.zones:
+            for axx in ax:
+                axx.axhline(1e3 * zz, color="grey", lw=0.8, ls="--")
         ax[0].set_xlabel("solid fraction")
         ax[0].set_ylabel("height above the floor [mm]")
         ax[1].set_xlabel("axis-aligned share of the same-factor contacts")
         ax[1].axvline(3 * (1 - math.cos(math.radians(10))), color="grey", ls=":", label="random")
         ax[1].legend(fontsize=7)
-        fig.suptitle("Rectangular hopper: packing above the slot, %g-%g s" % (a.t0, a.t1))
+        band = "" if (a.x0, a.x1) == (0.0, W) else ", %g < x < %g mm" % (1e3 * a.x0, 1e3 * a.x1)
+        fig.suptitle("Rectangular hopper: packing by height%s, %g-%g s (dashed: zone heights)" % (band, a.t0, a.t1))
         fig.tight_layout()
         fig.savefig(a.png, dpi=110)
     return 0
