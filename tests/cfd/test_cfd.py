@@ -146,6 +146,15 @@ def terminal_velocity(rho_p, d, rho, mu, g):
     return 0.5 * (lo + hi)
 
 
+def settled(test, wd):
+    """the sphere's vertical velocities after 0.15 s (settling.txt) and their mean sinking speed"""
+    with open(os.path.join(wd, "settling.txt")) as f:
+        rows = [list(map(float, l.split())) for l in f if not l.startswith("#")]
+    late = [r[2] for r in rows if r[0] >= 0.15]
+    test.assertGreater(len(late), 20)
+    return late, -sum(late) / len(late)
+
+
 class SettlingSphere(unittest.TestCase):
     """one 0.5 mm glass sphere released in a water column (10 mm cells, eps -> 1): it reaches
     the Wen-Yu / Schiller-Naumann terminal velocity with buoyancy from the pressure gradient"""
@@ -153,10 +162,7 @@ class SettlingSphere(unittest.TestCase):
     def test_terminal_velocity(self):
         wd = C.prepare("settling")
         out = C.run(wd)
-        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
-        late = [r[2] for r in rows if r[0] >= 0.15]
-        self.assertGreater(len(late), 20)
-        v = -sum(late) / len(late)
+        late, v = settled(self, wd)
         ut = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
         print("settling: %.5f m/s, prediction %.5f m/s (Re %.1f), ratio %.4f" % (v, ut, 1000 * 5e-4 * ut / 1e-3, v / ut))
         self.assertLess(abs(v / ut - 1), 0.02)
@@ -187,10 +193,7 @@ class SettlingSphereDiFelice(unittest.TestCase):
         wd = C.prepare("settling", {"constant/couplingProperties": [(r"^dragModel\s+\S+;", "dragModel diFelice;")]})
         out = C.run(wd)
         self.assertIn("drag model diFelice", out)
-        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
-        late = [r[2] for r in rows if r[0] >= 0.15]
-        self.assertGreater(len(late), 20)
-        v = -sum(late) / len(late)
+        late, v = settled(self, wd)
         ut = difelice_terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
         us = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
         print("settling (Di Felice): %.5f m/s, prediction %.5f m/s, ratio %.4f (Schiller-Naumann %.5f)" % (v, ut, v / ut, us))
@@ -209,10 +212,7 @@ class SettlingSphereBuoyancy(unittest.TestCase):
         out = C.run(wd)
         self.assertIn("force model buoyancy", out)
         self.assertNotIn("force model pressureGradient", out)
-        rows = [list(map(float, l.split())) for l in open(os.path.join(wd, "settling.txt")) if not l.startswith("#")]
-        late = [r[2] for r in rows if r[0] >= 0.15]
-        self.assertGreater(len(late), 20)
-        v = -sum(late) / len(late)
+        late, v = settled(self, wd)
         ut = terminal_velocity(2500, 5e-4, 1000, 1e-3, 9.81)
         print("settling (buoyancy model): %.5f m/s, prediction %.5f m/s, ratio %.4f" % (v, ut, v / ut))
         self.assertLess(abs(v / ut - 1), 0.02)
