@@ -210,9 +210,7 @@ void particleCoupling::evolve
 void particleCoupling::locate(bool first)
 {
     const label n = P_.size();
-    int nproc = 1, me = 0;
-    MPI_Comm_size(MPI_COMM_WORLD, &nproc);
-    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    const int nproc = Pstream::nProcs(), me = Pstream::myProcNo();
 
     // each walk starts from the particle's previous cell on this rank
     cell_.setSize(n);
@@ -270,9 +268,7 @@ void particleCoupling::locate(bool first)
 void particleCoupling::voidFraction(volScalarField& alpha)
 {
     const label n = P_.size();
-    int nproc = 1, me = 0;
-    MPI_Comm_size(MPI_COMM_WORLD, &nproc);
-    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    const int nproc = Pstream::nProcs(), me = Pstream::myProcNo();
 
     // from the actual diameters
     scalarField Vs(mesh_.nCells(), 0.0);
