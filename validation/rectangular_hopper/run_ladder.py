@@ -57,6 +57,8 @@ VARIANTS = [
     # the relax rule's growth rate beside its default 0.1 % of the diameter per collision time
     mcg("mcg421_rate03", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%", seeds=SEEDS,
         grule="relax", grate="0.0003"),
+    mcg("mcg421_thr15_rate03", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%",
+        seeds=SEEDS, grule="relax", grate="0.0003"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
     # the paper's mixing of the contact parameters (the mean of the dampings) for mixed factors
