@@ -9,50 +9,10 @@ the window is cut into B blocks (default 5), the rate of each block taken, and t
 error of their mean reported. Prints 'rate_kg_s stderr_kg_s t0 t1 blocks'.
 """
 import argparse
-import math
 import sys
 
-
-def read(path):
-    rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        try:
-            rows.append([float(x) for x in line.split()])
-        except ValueError:
-            pass
-    return rows
-
-
-def slope(t, m):
-    n = len(t)
-    if n < 2:
-        return float("nan")
-    tm, mm = sum(t) / n, sum(m) / n
-    den = sum((x - tm) ** 2 for x in t)
-    return sum((x - tm) * (y - mm) for x, y in zip(t, m)) / den if den > 0 else float("nan")
-
-
-def rate(rows, t0=None, t1=None, blocks=5):
-    t = [r[0] for r in rows]
-    m = [r[1] for r in rows]
-    if not t:
-        raise ValueError("no data")
-    t0 = t[-1] / 3.0 if t0 is None else t0
-    t1 = t[-1] if t1 is None else t1
-    sel = [(a, b) for a, b in zip(t, m) if t0 <= a <= t1]
-    if len(sel) < 2 * blocks:
-        raise ValueError("too few samples in [%g, %g] for %d blocks" % (t0, t1, blocks))
-    r = slope([a for a, _ in sel], [b for _, b in sel])
-    per = len(sel) // blocks
-    rb = []
-    for k in range(blocks):
-        chunk = sel[k * per:(k + 1) * per]
-        rb.append((chunk[-1][1] - chunk[0][1]) / (chunk[-1][0] - chunk[0][0]))
-    mean = sum(rb) / blocks
-    se = math.sqrt(sum((x - mean) ** 2 for x in rb) / (blocks - 1) / blocks)
-    return r, se, t0, t1
+from mcgtools.stats import discharge_rate
+from mcgtools.tables import read_table
 
 
 def main():
@@ -63,7 +23,7 @@ def main():
     ap.add_argument("--blocks", type=int, default=5)
     a = ap.parse_args()
     try:
-        r, se, t0, t1 = rate(read(a.file), a.t0, a.t1, a.blocks)
+        r, se, t0, t1 = discharge_rate(read_table(a.file), a.t0, a.t1, a.blocks)
     except ValueError as e:
         sys.exit("hopper_discharge: %s: %s" % (a.file, e))
     print("%.6g %.3g %.4g %.4g %d" % (r, se, t0, t1, a.blocks))

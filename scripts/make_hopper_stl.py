@@ -18,24 +18,7 @@ import math
 import os
 import sys
 
-
-def write_stl(path, tris, name):
-    with open(path, "w") as f:
-        f.write("solid %s\n" % name)
-        for a, b, c in tris:
-            ux, uy, uz = (b[i] - a[i] for i in range(3))
-            vx, vy, vz = (c[i] - a[i] for i in range(3))
-            n = (uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx)
-            ln = math.sqrt(sum(x * x for x in n)) or 1.0
-            f.write("facet normal %.9g %.9g %.9g\n outer loop\n" % tuple(x / ln for x in n))
-            for p in (a, b, c):
-                f.write("  vertex %.9g %.9g %.9g\n" % p)
-            f.write(" endloop\nendfacet\n")
-        f.write("endsolid %s\n" % name)
-
-
-def rect(x0, x1, y0, y1, z):
-    return [((x0, y0, z), (x1, y0, z), (x1, y1, z)), ((x0, y0, z), (x1, y1, z), (x0, y1, z))]
+from mcgtools.stl import band, rect, ring, write_stl
 
 
 def rectangular(a):
@@ -48,27 +31,6 @@ def rectangular(a):
     my = 0.0 if a.periodic_depth else m  # periodic in y: the floor spans exactly one period
     write_stl(os.path.join(a.out, "floor.stl"), rect(-m, xl, -my, a.depth + my, 0.0) + rect(xr, a.width + m, -my, a.depth + my, 0.0), "floor")
     write_stl(os.path.join(a.out, "outlet.stl"), rect(xl - 0.5 * a.slot, xr + 0.5 * a.slot, -my, a.depth + my, -0.5 * a.slot), "outlet")
-
-
-def ring(r, z, n):
-    return [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n), z) for k in range(n)]
-
-
-def band(r0, z0, r1, z1, n):
-    """a conical (or cylindrical) band of n segments, cut into rings so that no triangle is
-    more than about 20 times as long as it is wide (LIGGGHTS refuses slivers)"""
-    width = 2 * math.pi * max(r0, r1) / n
-    length = math.hypot(r1 - r0, z1 - z0)
-    nz = max(1, int(math.ceil(length / (20.0 * width))))
-    tris = []
-    for j in range(nz):
-        f0, f1 = j / nz, (j + 1) / nz
-        a = ring(r0 + f0 * (r1 - r0), z0 + f0 * (z1 - z0), n)
-        b = ring(r0 + f1 * (r1 - r0), z0 + f1 * (z1 - z0), n)
-        for k in range(n):
-            k1 = (k + 1) % n
-            tris += [(a[k], a[k1], b[k1]), (a[k], b[k1], b[k])]
-    return tris
 
 
 def conical(a):

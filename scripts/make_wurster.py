@@ -31,8 +31,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from make_hopper_stl import band, ring, write_stl  # noqa: E402
+from mcgtools.foam import header as foam_header
+from mcgtools.stl import band, ring, write_stl
 
 
 def fail(msg):
@@ -225,10 +225,6 @@ class Mesh:
                         % (name, patch_types[name], n, start))
             f.write(")\n")
         return {name: n for name, _, n in starts}
-
-
-def foam_header(cls, obj):
-    return "FoamFile { version 2.0; format ascii; class %s; object %s; }\n" % (cls, obj)
 
 
 def ramp(v, t):

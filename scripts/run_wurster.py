@@ -20,17 +20,16 @@ are dropped, the mass counted up the tube so far is carried on, and the run goes
 (the new end time, or the old one). Each continuation appends to log.mcgDEMFoam and records
 its wall time in continuations.txt.
 """
-import glob
 import argparse
 import os
 import shutil
 import subprocess
 import sys
 
+from mcgtools import foam, mpi_launcher, progress
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-import progress  # noqa: E402  (scripts/, beside this file)
-from mcgtools import foam, mpi_launcher  # noqa: E402
 EXAMPLE = os.path.join(ROOT, "examples", "wurster_coater")
 
 # reconstructed dimensions (see examples/wurster_coater/README.md)

@@ -1,6 +1,8 @@
 # Unit tests (GoogleTest, pure physics headers) and integration tests (the built liggghts).
 find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# the tests import the project's Python helpers (scripts/mcgtools) and tools (scripts/*.py)
+set(MCG_PYTHONPATH ${CMAKE_SOURCE_DIR}/scripts)
 
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mcg_unit_tests ${UNIT_SOURCES})
@@ -17,7 +19,7 @@ function(mcg_integration_test name module cls)
            COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}.${cls}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/integration)
   set_tests_properties(${name} PROPERTIES
-                       ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>;PYTHONDONTWRITEBYTECODE=1"
+                       ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>;PYTHONPATH=${MCG_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1"
                        LABELS integration TIMEOUT 1200)
 endfunction()
 
@@ -65,9 +67,13 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
-# the progress report of the ladder drivers (scripts/progress.py's self-check)
-add_test(NAME scripts.progress COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/progress.py)
-set_tests_properties(scripts.progress PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "^ok")
+# the progress report of the ladder drivers (mcgtools/progress.py's self-check) and the
+# shared helpers' own checks (mcgtools/selftest.py)
+add_test(NAME scripts.progress COMMAND ${Python3_EXECUTABLE} -m mcgtools.progress)
+add_test(NAME scripts.mcgtools COMMAND ${Python3_EXECUTABLE} -m unittest -v mcgtools.selftest)
+set_tests_properties(scripts.progress scripts.mcgtools PROPERTIES LABELS unit
+                     ENVIRONMENT "PYTHONPATH=${MCG_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+set_tests_properties(scripts.progress PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
 # the README's quick-start input, run as written
 mcg_integration_test(example.readme_quickstart test_readme QuickStart)
 # load balance: cut planes that follow the entities (fix mcg/balance)
@@ -98,7 +104,7 @@ if(MCG_HAVE_CFD)
              COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}.${cls}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cfd)
     set_tests_properties(${name} PROPERTIES
-                         ENVIRONMENT "MCG_DEMFOAM=$<TARGET_FILE:mcgDEMFoam>;WM_PROJECT_DIR=/usr/share/openfoam;PYTHONDONTWRITEBYTECODE=1"
+                         ENVIRONMENT "MCG_DEMFOAM=$<TARGET_FILE:mcgDEMFoam>;WM_PROJECT_DIR=/usr/share/openfoam;PYTHONPATH=${MCG_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1"
                          LABELS cfd TIMEOUT 3600)
   endfunction()
   mcg_cfd_test(cfd.packed_bed PackedBed)

@@ -22,8 +22,11 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from mcgtools import mpi_launcher  # noqa: E402
+try:
+    from mcgtools import mpi_launcher
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("bench.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
+             "or with PYTHONPATH=scripts")
 
 
 def loop_time(binary, model, args, extra=()):

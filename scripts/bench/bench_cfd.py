@@ -14,10 +14,12 @@ import os
 import re
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "tests", "cfd"))
-import cfd_harness as C  # noqa: E402
+try:
+    from mcgtools import cfdcase as C
+    from mcgtools.revision import ROOT
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("bench_cfd.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
+             "or with PYTHONPATH=scripts")
 
 
 def main():
@@ -28,7 +30,7 @@ def main():
     print("%-11s %8s %8s %9s %10s %12s %14s %16s" % ("model", "DEM %", "CFD %", "coupl. %", "total s",
                                                    "CFD us/cell", "DEM us/p/step", "coupl. us/p/cpl"))
     for vf in ("centre", "divided", "porousCube"):
-        wd = C.prepare("bench_bed", {
+        wd = C.prepare(os.path.join(ROOT, "tests", "cfd", "cases", "bench_bed"), {
             "system/controlDict": [(r"^endTime\s+\S+;", "endTime %g;" % (a.steps * 1e-4))],
             "constant/couplingProperties": [(r"voidFractionModel\s+\w+;", "voidFractionModel %s;" % vf)]})
         out = C.run(wd, np=a.np)

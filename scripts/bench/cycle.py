@@ -27,8 +27,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, HERE)
-from bench import machine, mpi_launcher  # noqa: E402
+from bench import machine, mpi_launcher  # beside this file
 
 SCRIPT = """atom_style    granular
 atom_modify   map {map}

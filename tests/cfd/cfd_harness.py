@@ -1,81 +1,23 @@
 """Run mcgDEMFoam on the test cases in tests/cfd/cases and read back numbers (stdlib only).
 
 A case is copied to a fresh temporary folder, edited (dictionary entries replaced by regular
-expressions), meshed with Debian's blockMesh and run with build/mcgDEMFoam (or $MCG_DEMFOAM).
+expressions), meshed with Debian's blockMesh and run with build/mcgDEMFoam (or $MCG_DEMFOAM):
+mcgtools.cfdcase, with scripts/ on PYTHONPATH (CTest sets it).
 """
 import os
 import re
-import shutil
-import subprocess
-import tempfile
+
+from mcgtools import cfdcase
+from mcgtools.cfdcase import run  # noqa: F401
+from mcgtools.revision import ROOT  # noqa: F401
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-
-
-def _load_launcher():
-    """scripts/mcgtools/mpi.py, the project's one MPI launcher (MCG_MPIRUN), loaded by path"""
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("mcgtools_mpi", os.path.join(ROOT, "scripts", "mcgtools", "mpi.py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-_mpi = _load_launcher()
-mpi_launcher, shared_machine_env = _mpi.mpi_launcher, _mpi.shared_machine_env
 CASES = os.path.join(HERE, "cases")
 
 
-def solver():
-    b = os.environ.get("MCG_DEMFOAM", os.path.join(ROOT, "build", "mcgDEMFoam"))
-    if not os.access(b, os.X_OK):
-        raise RuntimeError("mcgDEMFoam not found at %s (scripts/setup --cfd, then scripts/build)" % b)
-    return b
-
-
-def env():
-    e = shared_machine_env()
-    e.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    return e
-
-
 def prepare(case, edits=None):
-    """copy tests/cfd/cases/<case> to a temporary folder; edits: {relative file: [(pattern, replacement)]}"""
-    wd = tempfile.mkdtemp(prefix="mcgcfd-%s-" % case)
-    shutil.rmtree(wd)
-    shutil.copytree(os.path.join(CASES, case), wd)
-    for rel, subs in (edits or {}).items():
-        path = os.path.join(wd, rel)
-        text = open(path).read()
-        for pat, rep in subs:
-            text, n = re.subn(pat, rep, text, flags=re.M)
-            if n == 0:
-                raise ValueError("edit %r matched nothing in %s" % (pat, rel))
-        open(path, "w").write(text)
-    p = subprocess.run(["blockMesh"], cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env())
-    if p.returncode != 0:
-        raise RuntimeError("blockMesh failed in %s:\n%s" % (wd, p.stdout.decode()[-3000:]))
-    return wd
-
-
-def run(wd, np=1, timeout=1200, expect_fail=False):
-    cmd = [solver()]
-    if np > 1:
-        p = subprocess.run(["decomposePar", "-force"], cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env())
-        if p.returncode != 0:
-            raise RuntimeError("decomposePar failed:\n%s" % p.stdout.decode()[-3000:])
-        cmd = mpi_launcher(np, oversubscribe=True) + cmd + ["-parallel"]
-    p = subprocess.run(["stdbuf", "-o0", "-e0"] + cmd, cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       env=env(), timeout=timeout)
-    out = p.stdout.decode(errors="replace")
-    open(os.path.join(wd, "log.mcgDEMFoam"), "w").write(out)
-    failed = p.returncode != 0 or "FOAM FATAL" in out or "ERROR" in out
-    if failed and not expect_fail:
-        raise RuntimeError("mcgDEMFoam failed (rc %d) in %s:\n%s" % (p.returncode, wd, out[-4000:]))
-    if expect_fail and not failed:
-        raise RuntimeError("mcgDEMFoam was expected to fail in %s" % wd)
-    return out
+    """tests/cfd/cases/<case> copied, edited and meshed (mcgtools.cfdcase.prepare)"""
+    return cfdcase.prepare(os.path.join(CASES, case), edits)
 
 
 def read_internal_field(path):

@@ -15,11 +15,9 @@ closed-form prediction (physics/drag.h's formulas, re-derived here in Python):
 import math
 import os
 import re
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import cfd_harness as C  # noqa: E402
+import cfd_harness as C
 
 RHO, NU = 1.2, 1.5e-5
 MU = RHO * NU

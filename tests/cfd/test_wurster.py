@@ -2,7 +2,6 @@
 writes a closed, consistent mesh; a short MCG run (scripts/run_wurster.py) keeps every primary,
 refines and coarsens in its zones, counts spray-zone residence per primary and reports its
 time shares."""
-import json
 import os
 import re
 import shutil
@@ -15,8 +14,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 GEN = os.path.join(ROOT, "scripts", "make_wurster.py")
 RUN = os.path.join(ROOT, "scripts", "run_wurster.py")
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import wurster_post as WP  # noqa: E402
+from mcgtools import wurster as WP  # scripts/ is on PYTHONPATH
 
 
 def generate(*args):

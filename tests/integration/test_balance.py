@@ -1,12 +1,9 @@
 """fix mcg/balance: the cut planes follow the entities, nothing is lost, mass and momentum
 stay exact, and the physics is that of the unbalanced run."""
-import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
-from test_mcg import base, fill, floor_stl  # noqa: E402
+import mcg_harness as H
+from test_mcg import base, fill, floor_stl
 
 LINE = "fix mcg/balance"
 

@@ -2,11 +2,9 @@
 rolling resistance against the linear spring-dashpot predictions, for each scaling law."""
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
+import mcg_harness as H
 
 DP = 0.001      # primary diameter [m]
 RHO = 2500.0

@@ -3,12 +3,10 @@ size, and its parameter check refuses bad variants before anything runs."""
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
+import mcg_harness as H
 
 def run_example(name, var, timeout):
     out = tempfile.mkdtemp(prefix="mcg%s-" % name.split("_")[0])

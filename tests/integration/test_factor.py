@@ -2,11 +2,11 @@
 and a settled mixed-factor pile that stays at rest under every scaling law."""
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
+from mcgtools import stl, tables
+
+import mcg_harness as H
 
 BASE = """atom_style    granular
 atom_modify   map array
@@ -53,20 +53,9 @@ def templates(sizes):
 
 def read_dump(path):
     """{id: (type, radius, factor)} from a dump custom with columns id type radius f_cgFactor"""
-    atoms, cols = {}, None
-    with open(path) as f:
-        lines = f.read().splitlines()
-    for k, line in enumerate(lines):
-        if line.startswith("ITEM: ATOMS"):
-            cols = line.split()[2:]
-            for row in lines[k + 1:]:
-                v = row.split()
-                if len(v) != len(cols):
-                    break
-                d = dict(zip(cols, v))
-                atoms[int(d["id"])] = (int(d["type"]), float(d["radius"]), float(d["f_cgFactor"]))
-            break
-    return atoms
+    cols, rows = tables.read_dump(path)
+    i, t, r, f = (cols.index(c) for c in ("id", "type", "radius", "f_cgFactor"))
+    return {int(row[i]): (int(row[t]), row[r], row[f]) for row in rows}
 
 
 class Factor(unittest.TestCase):
@@ -183,11 +172,9 @@ print "MCG mass $(mass(all))"
 
 
 def face_stl(lx, z):
+    """the counting face: a square over the middle 90 % of the box's width at height z"""
     a, b = 0.05 * lx, 0.95 * lx
-    lines = ["solid face"]
-    for t in [((a, a, z), (b, a, z), (b, b, z)), ((a, a, z), (b, b, z), (a, b, z))]:
-        lines += ["facet normal 0 0 1", " outer loop"] + ["  vertex %g %g %g" % v for v in t] + [" endloop", "endfacet"]
-    return "\n".join(lines + ["endsolid face"]) + "\n"
+    return stl.stl_text(stl.rect(a, b, a, b, z), "face")
 
 
 ONE_ATOM = "create_atoms 1 single 0.005 0.005 0.005 units box\nset atom 1 diameter 0.001 density 2500\n"

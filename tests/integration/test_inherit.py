@@ -2,13 +2,12 @@
 intensive ones are copied to children and mass-weighted on merges, extensive ones (declared
 with fix mcg/factor 'extensive', or LIGGGHTS' own heat flux and source) are split by mass and
 summed, LIGGGHTS' bookkeeping is left at its default."""
-import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
-import test_mcg as M  # noqa: E402
+from mcgtools import stl
+
+import mcg_harness as H
+import test_mcg as M
 
 # one factor-2 grain (atom 1) refined into 8 children in the left half; two primaries (atoms
 # 2 and 3, atom 3 twice as dense: twice the mass) bundled into one grain in the right half
@@ -141,11 +140,9 @@ set atom 3 property/atom heatSource 2.0
 
 
 def face_stl(lx, z):
+    """the counting face: a square over the middle 90 % of the box's width at height z"""
     a, b = 0.05 * lx, 0.95 * lx
-    lines = ["solid face"]
-    for t in [((a, a, z), (b, a, z), (b, b, z)), ((a, a, z), (b, b, z), (a, b, z))]:
-        lines += ["facet normal 0 0 1", " outer loop"] + ["  vertex %g %g %g" % v for v in t] + [" endloop", "endfacet"]
-    return "\n".join(lines + ["endsolid face"]) + "\n"
+    return stl.stl_text(stl.rect(a, b, a, b, z), "face")
 
 
 class Bookkeeping(unittest.TestCase):

@@ -3,11 +3,11 @@ restart, and the hard cases (stability tests with asserted bounds)."""
 import math
 import os
 import random
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
+from mcgtools import stl
+
+import mcg_harness as H
 
 DP, RHO, KN = 0.001, 2500.0, 1000.0
 MP = RHO * math.pi / 6 * DP ** 3  # primary particle mass
@@ -69,11 +69,8 @@ fix ins all insert/pack seed {p3} distributiontemplate pdd insert_every once ove
 
 
 def floor_stl(lx, ly):
-    a = -0.001
-    lines = ["solid floor"]
-    for t in [((a, a, 0), (lx - a, a, 0), (lx - a, ly - a, 0)), ((a, a, 0), (lx - a, ly - a, 0), (a, ly - a, 0))]:
-        lines += ["facet normal 0 0 1", " outer loop"] + ["  vertex %g %g %g" % v for v in t] + [" endloop", "endfacet"]
-    return "\n".join(lines + ["endsolid floor"]) + "\n"
+    """a floor at z = 0 reaching 1 mm beyond the box [0, lx] x [0, ly] on each side"""
+    return stl.stl_text(stl.rect(-0.001, lx + 0.001, -0.001, ly + 0.001, 0.0), "floor")
 
 
 STATE = 'run 0 post no\nprint "MCG {tag} $(count(all)) $(mass(all)) $(f_cg[2]) $(f_cg[6]) $(f_cg[7]) $(f_cg[8]) ' \

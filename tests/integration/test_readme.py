@@ -1,11 +1,9 @@
 """The README's quick-start input runs as written: the grains below the zone are refined,
 the represented primaries stay exact, and the bed ends at rest with its children grown."""
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
+import mcg_harness as H
 
 MARK = "<!-- quickstart:"
 

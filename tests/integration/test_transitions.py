@@ -1,14 +1,11 @@
 """Level transitions that do not stir: a grain refined or bundled in empty space keeps zero
 kinetic energy (its children never touch each other), and growth keeps the angular momentum
 I omega of every growing entity, so the paper's spin rules hold at the regular size."""
-import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mcg_harness as H  # noqa: E402
-from test_mcg import DP, MP, RHO, base, single, state, STATE  # noqa: E402
+import mcg_harness as H
+from test_mcg import DP, MP, base, single, state, STATE
 
 # per-atom angular momentum about z of a sphere, I = 0.4 m r^2
 TRACK = """variable lz atom 0.4*mass*r^2*omegaz

@@ -6,14 +6,17 @@
 Runs the reference CG l=2, CG l=4, CG l=8, MCG 8/4/2 at the paper's two zone placements,
 MCG 16/8/4, and the zone-placement study (MCG 8/4/2 with the finest zone at 1.25
 orifice sizes above the orifice: 1.25, 2.5, 3.75), one after the other with the same binary, rank count and
-machine, and writes results.csv and the figures (see validation/hopper_ladder.py) here.
+machine, and writes results.csv and the figures (see scripts/mcgtools/hopper_ladder.py) here.
 """
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))
-import hopper_ladder as L  # noqa: E402
+try:
+    from mcgtools import hopper_ladder as L
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("run_ladder.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
+             "or with PYTHONPATH=scripts")
 
 D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
 

@@ -23,20 +23,23 @@ import argparse
 import glob
 import math
 import os
-import re
 import sys
 
 import numpy as np
+
+try:
+    from mcgtools import tables
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("packing.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
+             "or with PYTHONPATH=scripts")
 
 W, DEPTH = 0.04, 0.016  # box width [m] and the periodic slab depth of size small
 
 
 def read_dump(path):
-    with open(path) as f:
-        lines = f.read().split("\n")
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    a = np.array([[float(v) for v in l.split()] for l in lines[9:9 + n]])
+    """{column: numpy array} of a snapshot"""
+    cols, rows = tables.read_dump(path)
+    a = np.array(rows)
     return {c: a[:, k] for k, c in enumerate(cols)}
 
 

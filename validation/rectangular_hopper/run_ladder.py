@@ -8,7 +8,7 @@ growth rule at the paper's growth threshold (1.5 %) and at 0.1 %, with the paper
 rule at 1.5 %, with the relax rule at 1.5 % and a growth rate of 0.1 %, and at 0.03 %; then
 the zone-placement study (MCG 4/2/1, threshold 0.1 %, the zones moved toward the slot and
 away from it), one after the other with the same binary, rank count and machine, and writes
-results.csv and the figures (see validation/hopper_ladder.py) here. No CG and the two relax
+results.csv and the figures (see scripts/mcgtools/hopper_ladder.py) here. No CG and the two relax
 variants at the zones of the paper run with three seeds of the filling (runs/<name>_s<k>;
 seed runs already finished are kept; --seeds N: only the first N), the two other 1.5 %
 variants with the first seed.
@@ -17,8 +17,11 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))
-import hopper_ladder as L  # noqa: E402
+try:
+    from mcgtools import hopper_ladder as L
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("run_ladder.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
+             "or with PYTHONPATH=scripts")
 
 S = 0.01  # slot width [m]: zone distances are given in slot widths
 SEEDS = [32452867, 15485941, 86028157]  # of the filling (insert/pack); the first is the input's default

@@ -44,10 +44,14 @@ import subprocess
 import sys
 import time
 
+try:
+    from mcgtools import wurster as WP
+    from mcgtools.revision import ROOT, git_revision
+except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
+    sys.exit("run_ladder.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes "
+             "it) or with PYTHONPATH=scripts")
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import wurster_post as WP  # noqa: E402
 
 GAP = 0.01
 PAPER_PLACEMENT_A = 0.09  # the paper's Fig. 17, configuration (a), circulation |delta|
@@ -200,13 +204,6 @@ def last_line(path):
     except OSError:
         return ""
     return lines[-1] if lines else ""
-
-
-def git_revision():
-    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, stdout=subprocess.PIPE).stdout.decode().strip()
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
-                           stdout=subprocess.PIPE).stdout.decode().strip()
-    return rev + ("+uncommitted" if dirty else "")
 
 
 def busy(pids):

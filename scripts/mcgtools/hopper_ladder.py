@@ -18,16 +18,14 @@ error of that mean; the single seeds show as grey dots in the figures.
 import argparse
 import csv
 import os
-import subprocess
 import sys
 import textwrap
-import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import hopper_discharge as HD  # noqa: E402
-import progress  # noqa: E402
-from mcgtools import mpi_launcher  # noqa: E402
+from . import progress
+from .mpi import mpi_launcher
+from .revision import ROOT, git_revision
+from .stats import discharge_rate
+from .tables import read_table
 
 
 class Variant:
@@ -48,13 +46,6 @@ class Case:
         self.lmax_color, self.ref_label, self.projection = lmax_color, ref_label, projection
         self.tend, self.t0 = tend, t0  # default simulated discharge time and steady-window start
         self.slice = slice_  # (axis, half width): snapshots show only that slab of grains
-
-
-def git_revision():
-    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, stdout=subprocess.PIPE).stdout.decode().strip()
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
-                           stdout=subprocess.PIPE).stdout.decode().strip()
-    return rev + ("+uncommitted" if dirty else "")
 
 
 def seed_runs(v, nmax=None):
@@ -134,8 +125,8 @@ def _mean(xs):
 
 def collect_run(case, v, out, args):
     """rate, window, timing and entities of one run in folder out"""
-    d = HD.read(os.path.join(out, "discharge.txt"))
-    r, se, t0, t1 = HD.rate(d, args.t0, None, 5)
+    d = read_table(os.path.join(out, "discharge.txt"))
+    r, se, t0, t1 = discharge_rate(d, args.t0, None, 5)
     ents = [x[2] for x in d if x[0] >= t0]
     win = [x for x in d if t0 <= x[0] <= t1]
     diag = None

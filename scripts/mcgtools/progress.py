@@ -8,7 +8,6 @@ LIGGGHTS: the command should echo its input (`-echo screen`): the planned length
 `run N` is read from the echo, the current step from the thermo rows.
 mcgDEMFoam: `Time = t` lines against the endTime passed as `total`.
 """
-import os
 import re
 import subprocess
 import sys

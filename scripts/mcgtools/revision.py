@@ -1,0 +1,23 @@
+"""The git revision a result was made with."""
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def git_revision(root=ROOT, mark_uncommitted=True):
+    """the short hash of HEAD, '+uncommitted' appended when tracked files differ from it
+    (mark_uncommitted); '?' outside a git checkout or without git"""
+    try:
+        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, stdout=subprocess.PIPE,
+                             stderr=subprocess.DEVNULL, universal_newlines=True).stdout.strip()
+        if not rev:
+            return "?"
+        if mark_uncommitted:
+            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                                   stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                   universal_newlines=True).stdout.strip()
+            rev += "+uncommitted" if dirty else ""
+        return rev
+    except OSError:
+        return "?"
