@@ -23,7 +23,7 @@ import textwrap
 
 from . import progress
 from .mpi import mpi_launcher
-from .revision import ROOT, git_revision
+from .revision import git_revision
 from .stats import discharge_rate
 from .tables import read_table
 
@@ -46,6 +46,8 @@ class Case:
         self.lmax_color, self.ref_label, self.projection = lmax_color, ref_label, projection
         self.tend, self.t0 = tend, t0  # default simulated discharge time and steady-window start
         self.slice = slice_  # (axis, half width): snapshots show only that slab of grains
+        # the checkout the driver lives in (validation/<case>/): its example, build and git
+        self.root = os.path.dirname(os.path.dirname(os.path.abspath(here)))
 
 
 def seed_runs(v, nmax=None):
@@ -79,13 +81,13 @@ def _run(case, v, args, name, extra):
         cmd = mpi_launcher(args.np) + cmd
     # the output streams to stdout.txt as the run goes; progress every 30 s (in place on a terminal)
     label = "%s (%s)" % (name, args.progress_tag) if getattr(args, "progress_tag", None) else name
-    rc, wall = progress.run(cmd, os.path.join(ROOT, "examples", case.example), os.path.join(out, "stdout.txt"), label)
+    rc, wall = progress.run(cmd, os.path.join(case.root, "examples", case.example), os.path.join(out, "stdout.txt"), label)
     if rc != 0:
         sys.exit("run %s failed (rc %d):\n%s" % (name, rc, open(os.path.join(out, "stdout.txt")).read()[-3000:]))
     with open(os.path.join(out, "wall_s"), "w") as f:
         f.write("%.2f\n" % wall)
     with open(os.path.join(out, "revision"), "w") as f:
-        f.write(git_revision() + "\n")
+        f.write(git_revision(case.root) + "\n")
     print("%-10s %.1f s" % (name, wall), flush=True)
 
 
@@ -189,7 +191,7 @@ def write_csv(case, rows, args, argv):
     revs = sorted(set(r for x in rows for r in x["revisions"]))
     total_wall = sum(x["wall_sum"] for x in rows)
     path = os.path.join(case.here, "results.csv")
-    rel = os.path.relpath(os.path.join(case.here, "run_ladder.py"), ROOT)
+    rel = os.path.relpath(os.path.join(case.here, "run_ladder.py"), case.root)
     with open(path, "w", newline="") as f:
         f.write("# command: %s\n" % " ".join([rel] + argv))
         f.write("# git revision of the runs: %s; ladder wall time %.0f s (sum of the runs); %d rank(s); %s; "
@@ -358,7 +360,7 @@ def main(case, argv=None):
     try:
         import matplotlib  # noqa: F401
     except ImportError:  # the figures need the project's virtual environment
-        venv = os.path.join(ROOT, ".venv", "bin", "python")
+        venv = os.path.join(case.root, ".venv", "bin", "python")
         if os.path.exists(venv) and os.path.realpath(sys.executable) != os.path.realpath(venv):
             os.execv(venv, [venv, os.path.abspath(sys.argv[0])] + argv)
         sys.exit("matplotlib is missing: run scripts/setup (it creates .venv with the pinned requirements)")
@@ -371,7 +373,7 @@ def main(case, argv=None):
     ap.add_argument("--plot-only", action="store_true")
     ap.add_argument("--seeds", type=int, metavar="N",
                     help="run and collect only the first N seeds of each variant with seeds (default: all)")
-    ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts")))
+    ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(case.root, "build", "liggghts")))
     ap.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                     help="another input variable for every run (e.g. nsnap=30 for more snapshots); "
                          "it does not change the variant or its folder")

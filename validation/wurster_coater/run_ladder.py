@@ -46,12 +46,13 @@ import time
 
 try:
     from mcgtools import wurster as WP
-    from mcgtools.revision import ROOT, git_revision
+    from mcgtools.revision import git_revision
 except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
     sys.exit("run_ladder.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes "
              "it) or with PYTHONPATH=scripts")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))  # this checkout: its scripts, build and git
 
 GAP = 0.01
 PAPER_PLACEMENT_A = 0.09  # the paper's Fig. 17, configuration (a), circulation |delta|
@@ -219,7 +220,7 @@ def cmd_run(a):
     if a.only:  # in the order given: the first --jobs names start together
         todo.sort(key=lambda v: a.only.index(v.name))
     running = []
-    rev = git_revision()
+    rev = git_revision(ROOT)
     ntotal, nstarted, t_report = len(todo), 0, time.time()
     while todo or running:
         while todo and len(running) + busy(a.busy_while) < a.jobs:
@@ -319,7 +320,7 @@ def continuation_walls(out):
 def adopt(a):
     """write run.json for runs that finished without this driver watching them (it was
     stopped while they ran): wall time = the solver's clock over its segments"""
-    rev = git_revision()
+    rev = git_revision(ROOT)
     for v in variants(a.size):
         d = os.path.join(run_root(a.size), v.name)
         log = os.path.join(d, "log.mcgDEMFoam")
