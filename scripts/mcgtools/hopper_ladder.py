@@ -77,6 +77,7 @@ def _run(case, v, args, name, extra):
            "-var", "out", out, "-var", "tend", str(args.tend), "-var", "size", "small"]
     for k, val in list(v.var.items()) + list(extra.items()) + [tuple(kv.split("=", 1)) for kv in args.var]:
         cmd += ["-var", k, val]
+    cmd = progress.line_buffered(cmd)
     if args.np > 1:
         cmd = mpi_launcher(args.np) + cmd
     # the output streams to stdout.txt as the run goes; progress every 30 s (in place on a terminal)

@@ -9,6 +9,7 @@ LIGGGHTS: the command should echo its input (`-echo screen`): the planned length
 mcgDEMFoam: `Time = t` lines against the endTime passed as `total`.
 """
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -91,6 +92,14 @@ class Progress:
             self.stream.write("\n")
         self.stream.write("%s: finished (rc %d) after %s\n" % (self.label, rc, _fmt(time.time() - self.t0)))
         self.stream.flush()
+
+
+def line_buffered(cmd):
+    """cmd with its standard output and error line-buffered (coreutils' stdbuf) where stdbuf
+    exists: LIGGGHTS writes its screen output through stdio, which holds it back in blocks of
+    4 kB when it goes to a pipe, so that the progress would see nothing for minutes"""
+    sb = shutil.which("stdbuf")
+    return [sb, "-oL", "-eL"] + list(cmd) if sb else list(cmd)
 
 
 def run(cmd, cwd, log_path, label, total=None, env=None, append=False, every=30.0):
