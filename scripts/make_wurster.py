@@ -372,10 +372,17 @@ def main(argv=None):
             f.write("variable w_%-9s equal %.9g\n" % (k, v))
     area = math.pi * (R * R - ro * ro + ri * ri)
     nparticles = 0.6 * area * a.fill / (math.pi / 6 * a.max_grain ** 3)
+    # paths inside this checkout are written relative to it: the record names no machine
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+    def shown(v):
+        p = os.path.abspath(v) if isinstance(v, str) and os.path.isabs(v) else None
+        return os.path.relpath(p, root) if p and (p + os.sep).startswith(root + os.sep) else v
+
     with open(os.path.join(a.out, "geometry.txt"), "w") as f:
-        f.write("command: make_wurster.py %s\n" % " ".join(argv if argv is not None else sys.argv[1:]))
+        f.write("command: make_wurster.py %s\n" % " ".join(shown(w) for w in (argv if argv is not None else sys.argv[1:])))
         for k, v in sorted(vars(a).items()):
-            f.write("%s = %s\n" % (k, v))
+            f.write("%s = %s\n" % (k, shown(v)))
         f.write("snapped: cell %.6g m (%d x %d x %d), vessel height %.6g m, nozzle tip z %.6g m, nozzle column "
                 "%.4g m square (equivalent radius %.4g m)\n" % (h, n, n, nz, H, zn, h, rn_eq))
         f.write("cells %d; faces per patch %s\n" % (len(m.cells), counts))

@@ -151,7 +151,7 @@ def continue_run(a):
     # (the mass counted so far is not passed on: fix massflow/mesh restores its count from the
     # restart file; an older run's mup0 setting is dropped)
     var, rest = liggghts_vars(wd)
-    var = [(k, v) for k, v in var if k not in ("cont", "restartfile", "mup0")] + [("cont", "1"), ("restartfile", rfile)]
+    var = [(k, v) for k, v in var if k not in ("cont", "restartfile", "mup0")] + [("cont", "1"), ("restartfile", os.path.relpath(rfile, wd))]
     foam.set_entry(cp, "liggghtsArguments", foam.to_string_list(rest + [w for k, v in var for w in ("-var", k, v)]))
     # later OpenFOAM times (written after the checkpoint without a restart) are removed
     for d in os.listdir(wd):
