@@ -24,6 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 try:
     from mcgtools import mpi_launcher
+    from mcgtools.revision import machine
 except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
     sys.exit("bench.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
              "or with PYTHONPATH=scripts")
@@ -48,19 +49,6 @@ def loop_time(binary, model, args, extra=()):
     if "unoptimized" in out.lower():
         print("  WARNING: %s reports an unoptimized contact-model path" % binary)
     return float(t), int(steps), int(atoms)
-
-
-def machine():
-    """CPU model and core count of this machine, for the record"""
-    model = "unknown CPU"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return "%s, %d cores" % (model, os.cpu_count() or 0)
 
 
 def main():

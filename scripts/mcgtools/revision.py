@@ -1,8 +1,22 @@
-"""The git revision a result was made with."""
+"""The git revision and the machine a result was made with."""
 import os
 import subprocess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def machine():
+    """CPU model and core count of this machine, for the record"""
+    model = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return "%s, %d cores" % (model, os.cpu_count() or 0)
 
 
 def git_revision(root=ROOT, mark_uncommitted=True):

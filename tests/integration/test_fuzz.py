@@ -66,7 +66,6 @@ import collections
 import json
 import math
 import os
-import platform
 import random
 import shutil
 import sys
@@ -74,7 +73,7 @@ import tempfile
 import time
 import unittest
 
-from mcgtools.revision import git_revision
+from mcgtools.revision import git_revision, machine
 
 import mcg_harness as H
 from test_mcg import DP, KN, RHO, base, floor_stl, single
@@ -799,19 +798,6 @@ The binary is $LIGGGHTS_BIN or build/liggghts. Exit status 1 when a scene failed
 """
 
 
-def cpu():
-    model, cores = platform.processor() or "?", os.cpu_count()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return "%s, %s cores" % (model, cores)
-
-
 def happened(stats):
     """what the zones did in the scene"""
     out = []
@@ -839,7 +825,7 @@ def main_long(argv):
     a = ap.parse_args(argv)
 
     print("fuzz: seed %d, scenes %d..%d, revision %s, %s" % (
-        a.seed, a.first, a.first + a.scenes - 1, git_revision(), cpu()))
+        a.seed, a.first, a.first + a.scenes - 1, git_revision(), machine()))
     sys.stdout.flush()
     per_kind = collections.OrderedDict()
     failed, t0, slowest = [], time.time(), (0.0, None)
