@@ -49,7 +49,7 @@ static bool is_keyword(const char *s)
 static const double FACTOR_TOL = mcg::FACTOR_TOL;  // relative: D/d_p within this of 1 counts as 1
 // relax rule: 0.1 % of the diameter per collision time, chosen on the rectangular hopper
 // (validation/README.md): 1.5 % (the paper's threshold as a rate) stirred the bed (+30 %)
-static const double DEFAULT_GROWTH_RATE = 0.001;
+static const double DEFAULT_GROWTH_RATE = 0.0003;
 
 /* ---------------------------------------------------------------------- */
 

@@ -14,7 +14,7 @@ MP = RHO * math.pi / 6 * DP ** 3  # primary particle mass
 
 
 def base(lx=0.012, ly=0.012, lz=0.03, boundary="p p f", law="l2", growth=0.015, mu=0.5, gravity=True,
-         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1, rule=None):
+         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1, rule=None, rate=None):
     s = """atom_style    granular
 atom_modify   map array
 boundary      {boundary}
@@ -44,7 +44,7 @@ variable pz equal mass(all)*vcm(all,z)
 thermo_style custom step atoms ke c_rke v_etot
 thermo 10000
 """.format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps,
-           rule=" growth_rule %s" % rule if rule else "")
+           rule=(" growth_rule %s" % rule if rule else "") + (" growth_rate %s" % rate if rate else ""))
     wall = "model hooke/cg tangential history/cg"
     if floor and not mesh_floor:
         s += "fix floor all wall/gran %s primitive type 2 zplane 0.0 scaling %s\n" % (wall, law)
@@ -95,8 +95,8 @@ def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
 class RefineDenseBed(unittest.TestCase):
     """Hard case 1: refine every grain of a dense settled bed at once."""
 
-    def run_case(self, threshold, mesh=False, rule=None, steps=40000):
-        s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh, rule=rule) + \
+    def run_case(self, threshold, mesh=False, rule=None, steps=40000, rate=None):
+        s = base(lz=0.04, growth=threshold, mu=0.05, lid=True, mesh_floor=mesh, rule=rule, rate=rate) + \
             fill(0.002, 0.3, 0.001, 0.039, seed_k=0)
         s += """
 run 70000
@@ -118,13 +118,13 @@ run {steps}
         tr = series(os.path.join(wd, "track.txt"))
         return b, a, phi, tr
 
-    def check(self, threshold, mesh=False, rule=None, waiting=0.0):
+    def check(self, threshold, mesh=False, rule=None, waiting=0.0, rate=None):
         """steps after the refinement: at the cap 0.1 % the children have grown after about
         20,000 (0.06 s) and the bed is at rest (kinetic energy below 1e-3 of its peak) by
         25,000: 40,000; at 1.5 % growth stirs the bed for longer (the relax rule's kinetic
         energy is still 0.04 of its peak after 40,000): 80,000"""
         steps = 40000 if threshold < 0.005 else 80000
-        b, a, phi, tr = self.run_case(threshold, mesh, rule, steps)
+        b, a, phi, tr = self.run_case(threshold, mesh, rule, steps, rate)
         self.assertGreaterEqual(phi, 0.58, "bed not dense enough for the hard case")
         # every grain refined into 8, nothing lost, mass and represented count exact
         self.assertEqual(a["n"], 8 * b["n"])
@@ -161,8 +161,11 @@ run {steps}
     def test_threshold_wurster(self):
         self.check(0.001, rule="threshold")
         # relax at 0.1 %: the settled, lidded bed presses some children beyond the cap; they
-        # wait (at most 0.3 % of them) instead of being forced
-        self.check(0.001, rule="relax", waiting=3e-3)
+        # wait (at most 0.3 % of them) instead of being forced. Growth rate 0.1 % of the
+        # diameter per collision time: the bed grows back within the 40,000 steps (the default
+        # 0.03 % needs about 3 x as many) and is pushed harder, the more demanding case for the
+        # energy and overlap bounds
+        self.check(0.001, rule="relax", waiting=3e-3, rate=0.001)
 
     def test_mesh_floor(self):
         self.check(0.015, mesh=True)

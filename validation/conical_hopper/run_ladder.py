@@ -22,6 +22,8 @@ D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
 
 
 def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001", **var):
+    # the rungs that name no growth rate ran at 0.1 % (the default before the rate03 rungs)
+    var.setdefault("grate", "0.001")
     v = L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2), thr=thr, **var), l / 4.0, float(l),
                   paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
                   main=not label.startswith("MCG 8/4/2 (z2"))
@@ -42,7 +44,8 @@ VARIANTS = [
     mcg("mcg842_z05", 8, 0.02, 0.005, "MCG 8/4/2 (z2 1.25 d0)"),
     # the paper's growth threshold, for comparison
     mcg("mcg842_thr15", 8, 0.03, 0.015, "MCG 8/4/2 (1) thr 1.5%", study=False, thr="0.015"),
-    # the relax rule's growth rate 0.03 % of the diameter per collision time (the default 0.1 %)
+    # the relax rule's growth rate 0.03 % of the diameter per collision time (the default since
+    # these runs; the rungs above ran at 0.1 %)
     mcg("mcg842_rate03", 8, 0.03, 0.015, "MCG 8/4/2 (1) rate 0.03%", study=False, grate="0.0003"),
     mcg("mcg842b_rate03", 8, 0.025, 0.01, "MCG 8/4/2 (2) rate 0.03%", study=False, grate="0.0003"),
 ]

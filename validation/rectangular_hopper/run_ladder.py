@@ -28,11 +28,15 @@ SEEDS = [32452867, 15485941, 86028157]  # of the filling (insert/pack); the firs
 
 
 def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **var):
-    """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate)"""
+    """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate). The
+    rungs that name no growth rate ran at 0.1 % of the diameter per collision time, the default
+    until the 0.03 % runs below made 0.03 % the default: they keep 0.1 %."""
+    var.setdefault("grate", "0.001")
     v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
                   dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr, **var), 1.0, 4.0, paper_delta=paper,
                   paper_tnorm=None, main=main, seeds=seeds,
-                  zone_dist=z2 / S if thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule"} else None)
+                  zone_dist=z2 / S if thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule", "grate"}
+                  and var["grate"] == "0.001" else None)
     v.group = "MCG 4/2/1, threshold 0.1 %"
     return v
 
@@ -41,11 +45,11 @@ VARIANTS = [
     L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0, seeds=SEEDS),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
-    # the relax growth rule (default rate 0.1 % of the diameter per collision time) with the
+    # the relax growth rule (rate 0.1 % of the diameter per collision time) with the
     # paper's growth threshold (1.5 % of the diameter) and with 0.1 % as the cap
-    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 relax, cap 1.5%", paper=-0.018,
+    mcg("mcg421_thr15", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 relax, cap 1.5%, rate 0.1%", paper=-0.018,
         seeds=SEEDS, grule="relax"),
-    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 relax, cap 0.1%", paper=-0.018, seeds=SEEDS, grule="relax"),
+    mcg("mcg421", 0.02, 0.01, True, label="MCG 4/2/1 relax, cap 0.1%, rate 0.1%", paper=-0.018, seeds=SEEDS, grule="relax"),
     # the paper's threshold rule at its threshold
     mcg("mcg421_thr15_threshold", 0.02, 0.01, True, thr="0.015", label="MCG 4/2/1 paper rule, 1.5%",
         paper=-0.018, seeds=SEEDS[:1], grule="threshold"),
@@ -57,10 +61,11 @@ VARIANTS = [
     mcg("mcg421_every1", 0.02, 0.01, False, label="relax, cap 0.1%, every step", seeds=SEEDS[1:2],
         grule="relax"),
     mcg("mcg421_thr003", 0.02, 0.01, False, thr="0.0003", label="MCG 4/2/1 thr 0.03%"),
-    # the relax rule's growth rate beside its default 0.1 % of the diameter per collision time
-    mcg("mcg421_rate03", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%", seeds=SEEDS,
+    # the relax rule's growth rate 0.03 % of the diameter per collision time (the default since
+    # these runs) beside 0.1 % (the rungs above)
+    mcg("mcg421_rate03", 0.02, 0.01, True, label="relax, cap 0.1%, rate 0.03%", seeds=SEEDS,
         grule="relax", grate="0.0003"),
-    mcg("mcg421_thr15_rate03", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%",
+    mcg("mcg421_thr15_rate03", 0.02, 0.01, True, thr="0.015", label="relax, cap 1.5%, rate 0.03%",
         seeds=SEEDS, grule="relax", grate="0.0003"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
