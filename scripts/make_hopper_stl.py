@@ -5,12 +5,15 @@ dimensions (metres).
   make_hopper_stl.py rectangular --width W --depth D --slot S [--periodic-depth] --out DIR
       floor z = 0 of a box [0, W] x [0, D] with a slot |x - W/2| < S/2 across the whole
       depth; outlet.stl: the slot's cross-section at z = -S/2 (discharge counting plane);
+      opening.stl: the slot itself at z = 0 (the constriction of fix mcg/adapt);
       --periodic-depth: the meshes span exactly y in [0, D] (one period of a periodic slab)
   make_hopper_stl.py conical --diameter D --height L --cone-angle A --cone-length C
                              --orifice d --orifice-length O --out DIR
       cylinder of diameter D and height L above a cone whose wall makes the angle A
       (degrees) with the horizontal (the paper's 75 deg: 0.0672 m from D 0.04 to d 0.004),
-      ending in an orifice tube of diameter d and length O; outlet.stl below it
+      ending in an orifice tube of diameter d and length O; outlet.stl below it; opening.stl:
+      the orifice's entrance (a disc of diameter d at the cone's bottom, the constriction of
+      fix mcg/adapt)
 Each file holds only triangles; side walls that are planes are left to primitive walls.
 """
 import argparse
@@ -31,6 +34,7 @@ def rectangular(a):
     my = 0.0 if a.periodic_depth else m  # periodic in y: the floor spans exactly one period
     write_stl(os.path.join(a.out, "floor.stl"), rect(-m, xl, -my, a.depth + my, 0.0) + rect(xr, a.width + m, -my, a.depth + my, 0.0), "floor")
     write_stl(os.path.join(a.out, "outlet.stl"), rect(xl - 0.5 * a.slot, xr + 0.5 * a.slot, -my, a.depth + my, -0.5 * a.slot), "outlet")
+    write_stl(os.path.join(a.out, "opening.stl"), rect(xl, xr, -my, a.depth + my, 0.0), "opening")
 
 
 def conical(a):
@@ -55,6 +59,8 @@ def conical(a):
     for k in range(n):
         out.append((c[0], ro[k], ro[(k + 1) % n]))
     write_stl(os.path.join(a.out, "outlet.stl"), out, "outlet")
+    ri = ring(0.5 * a.orifice, z_cone, n)
+    write_stl(os.path.join(a.out, "opening.stl"), [((0, 0, z_cone), ri[k], ri[(k + 1) % n]) for k in range(n)], "opening")
     print("z_cone_top %.6g z_top %.6g" % (z_cyl, z_cyl + a.height))
 
 

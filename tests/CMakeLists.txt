@@ -67,6 +67,9 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
+# flow-adaptive MCG: levels from the resolution number, hysteresis, zones keep priority
+mcg_integration_test(adapt.levels test_adapt Adapt)
+mcg_integration_test(adapt.bad_input test_adapt AdaptBadInput)
 # the progress report of the ladder drivers (mcgtools/progress.py's self-check) and the
 # shared helpers' own checks (mcgtools/selftest.py)
 add_test(NAME scripts.progress COMMAND ${Python3_EXECUTABLE} -m mcgtools.progress)

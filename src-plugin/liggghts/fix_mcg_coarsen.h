@@ -34,7 +34,6 @@ class FixMcgCoarsen : public FixMcgZone {
   const char *what() const { return "coarsening"; }
   FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Coarsen; }
   bool refined_here(int i);
-  std::vector<double> gather(const std::vector<double> &mine, int width, std::vector<int> &from);
 
   double search_;
   std::vector<class FixMcgRefine *> refiners_;

@@ -265,7 +265,9 @@ void FixMcgFactor::init()
    when that changes between runs) */
 void FixMcgFactor::log_inherited()
 {
-  if (!modify->find_fix_style("mcg/refine", 0) && !modify->find_fix_style("mcg/coarsen", 0)) return;
+  if (!modify->find_fix_style("mcg/refine", 0) && !modify->find_fix_style("mcg/coarsen", 0) &&
+      !modify->find_fix_style("mcg/adapt", 0))
+    return;
   std::string line = "mcg/factor: new entities inherit fix property/atom";
   const mcg::Inherit kinds[4] = {mcg::Inherit::Intensive, mcg::Inherit::Extensive, mcg::Inherit::State,
                                  mcg::Inherit::Reset};

@@ -12,6 +12,7 @@
 #include "error.h"
 #include "fix_mcg_factor.h"
 #include "mcg_entities.h"
+#include "mcg_operations.h"
 #include "region.h"
 
 #include "refine_pattern.h"
@@ -70,30 +71,10 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i)
     if ((atom->mask[i] & groupbit) && wants(i) && !marked(i) && inside(atom->x[i])) parents.push_back(i);
-
-  for (int p : parents) {
-    const double l = factor_->factor()[p];
-    mcg::RefinePattern pat = touching_ ? mcg::refine_pattern_touching(l, target_) : mcg::refine_pattern(l, target_);
-    if (pat.k <= 0) continue;  // unreachable targets are refused in check_levels()
-    if (random_) mcg::rotate_pattern(pat, mcg::pattern_rotation(seed_, (unsigned long long)atom->tag[p], (unsigned long long)update->ntimestep));
-    // copies: the atom arrays may be reallocated by create_atom
-    const double R = atom->radius[p], m = atom->rmass[p];
-    const double xp[3] = {atom->x[p][0], atom->x[p][1], atom->x[p][2]};
-    const double v[3] = {atom->v[p][0], atom->v[p][1], atom->v[p][2]};
-    const double r_reg = 0.5 * pat.child_factor * factor_->primary_diameter(atom->type[p]);
-    const double rs = std::min(pat.start_radius * R, r_reg);
-    // the paper's spin rule (omega l_parent / l_child) holds at the child's regular size;
-    // growth keeps I omega, so a child is born spinning (r_reg / rs)^2 faster
-    const double s = l / pat.child_factor * (factor_->keeps_spin() ? (r_reg / rs) * (r_reg / rs) : 1.0);
-    const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
-    double m_left = m;
-    for (int c = 0; c < pat.k; ++c) {
-      const double xc[3] = {xp[0] + R * pat.pos[c][0], xp[1] + R * pat.pos[c][1], xp[2] + R * pat.pos[c][2]};
-      const double mc = (c == pat.k - 1) ? m_left : m / pat.k;  // the masses add up to m exactly
-      m_left -= mc;
-      e.create_from(p, xc, rs, pat.child_factor, mc, v, w);
-    }
-    e.remove(p);
-  }
+  LIGGGHTS_MCG::RefineOptions opt;
+  opt.touching = touching_;
+  opt.random = random_;
+  opt.seed = seed_;
+  for (int p : parents) LIGGGHTS_MCG::refine_entity(lmp, factor_, e, p, target_, opt);
   return (int)parents.size();
 }

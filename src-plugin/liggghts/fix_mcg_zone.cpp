@@ -27,7 +27,7 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
+FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg, bool zone_keywords) :
   Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0),
   levels_checked_(-1), iarg_(3), t_zone_(0.0), t_run_start_(0.0), ndone_run_(0)
 {
@@ -55,8 +55,12 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg) :
     } else
       break;  // the subclass' keywords follow
   }
-  if (!region_) error->fix_error(FLERR, this, "keyword 'region' is required");
-  if (target_ <= 0.0) error->fix_error(FLERR, this, "keyword 'target' is required");
+  if (zone_keywords) {
+    if (!region_) error->fix_error(FLERR, this, "keyword 'region' is required");
+    if (target_ <= 0.0) error->fix_error(FLERR, this, "keyword 'target' is required");
+  } else if (target_ > 0.0) {
+    error->fix_error(FLERR, this, "takes no 'target': the factors come from its ladder");
+  }
   if (every_ <= 0) error->fix_error(FLERR, this, "keyword 'every' is required");
   iarg_ = iarg;
 
@@ -74,13 +78,15 @@ int FixMcgZone::setmask() { return POST_INTEGRATE | PRE_EXCHANGE; }
 
 void FixMcgZone::init()
 {
-  const int ir = domain->find_region(region_id_);
-  if (ir < 0) {
-    char msg[200];
-    snprintf(msg, sizeof msg, "region '%s' no longer exists", region_id_);
-    error->fix_error(FLERR, this, msg);
+  if (region_id_) {
+    const int ir = domain->find_region(region_id_);
+    if (ir < 0) {
+      char msg[200];
+      snprintf(msg, sizeof msg, "region '%s' no longer exists", region_id_);
+      error->fix_error(FLERR, this, msg);
+    }
+    region_ = domain->regions[ir];
   }
-  region_ = domain->regions[ir];
   factor_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
   if (!factor_)
     error->fix_error(FLERR, this, "needs the per-entity CG factor: define 'fix ID all mcg/factor dp ... growth ...' first");
@@ -93,9 +99,12 @@ void FixMcgZone::init()
 
 bool FixMcgZone::inside(const double *x)
 {
+  if (!region_) return true;
   double p[3] = {x[0], x[1], x[2]};
   return region_->match(p);
 }
+
+bool FixMcgZone::selects(int i) { return wants(i) && inside(atom->x[i]); }
 
 /* every present factor must be able to reach the target by halving or cbrt(2) steps */
 void FixMcgZone::check_levels()
@@ -141,13 +150,12 @@ void FixMcgZone::post_integrate()
   if (step % every_) return;
   const double t0 = MPI_Wtime();
   check_levels();
-  region_->prematch();
+  if (region_) region_->prematch();
   const int nlocal = atom->nlocal;
   const int *const mask = atom->mask;
-  double **const x = atom->x;
   int mine = 0;
   for (int i = 0; i < nlocal && !mine; ++i)
-    if ((mask[i] & groupbit) && wants(i) && region_->match(x[i])) mine = 1;
+    if ((mask[i] & groupbit) && selects(i)) mine = 1;
   int any = 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any) next_reneighbor = step;
@@ -168,9 +176,11 @@ void FixMcgZone::pre_exchange()
   MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   ndone_ += all;
   ndone_run_ += all;
-  factor_->count_operations(op(), all);
+  report_operations(all);
   t_zone_ += MPI_Wtime() - t0;
 }
+
+void FixMcgZone::report_operations(bigint all) { factor_->count_operations(op(), all); }
 
 void FixMcgZone::collect_marked()
 {

@@ -23,7 +23,9 @@ namespace LAMMPS_NS {
 
 class FixMcgZone : public Fix {
  public:
-  FixMcgZone(class LAMMPS *, int, char **);
+  // zone_keywords: 'region' and 'target' are required (the zone fixes); fix mcg/adapt
+  // takes its targets from its ladder and a region only to restrict where it acts
+  FixMcgZone(class LAMMPS *, int, char **, bool zone_keywords = true);
   virtual ~FixMcgZone();
   int setmask();
   virtual void init();
@@ -38,15 +40,19 @@ class FixMcgZone : public Fix {
 
   double target() const { return target_; }
   class Region *region() const { return region_; }
-  bool inside(const double *x);
+  bool inside(const double *x);  // in the region (everywhere without one)
 
  protected:
   // is local atom i one this zone would change now? (factor test only; region tested after)
   virtual bool wants(int i) const = 0;
+  // is local atom i one this fix changes at this check step? (default: wants, then the region)
+  virtual bool selects(int i);
   // change the candidates of this rank; returns the number of operations done locally
   virtual int apply(LIGGGHTS_MCG::Entities &e) = 0;
   virtual const char *what() const = 0;  // "refinement" / "coarsening" (messages)
   virtual FixMcgFactor::ZoneOp op() const = 0;
+  // tell fix mcg/factor what a pass did (global count; default: all of the kind op())
+  virtual void report_operations(bigint all);
 
   void check_levels();  // every present factor can reach the target (error otherwise)
   // local atoms an outlet (fix massflow/mesh delete_atoms yes) has marked for deletion at
