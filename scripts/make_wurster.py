@@ -16,6 +16,8 @@ DIR receives
                                                         are primitive walls) and the disk in
                                                         the tube through which the circulating
                                                         mass flow is counted
+  meshes/gap.stl        the gap under the tube (a band at the tube wall's mid radius from the
+                        plate to the tube's bottom): the constriction of fix mcg/adapt
   constant/polyMesh/*   a Cartesian mesh of cubes (cell size --cell) that keeps the cells that
                         reach into the vessel (a staircase around it) and lie outside the nozzle; the tube is a zero-
                         thickness wall (baffle) on the faces that cross its mean radius. Cubes
@@ -358,6 +360,7 @@ def main(argv=None):
     write_stl(os.path.join(md, "nozzle.stl"), band(rn, 0.0, rn, zn, 16) + disk(0.0, rn, zn, 16), "nozzle")
     zc = zb + a.count_height
     write_stl(os.path.join(md, "count.stl"), disk(0.0, ri, zc, nseg), "count")
+    write_stl(os.path.join(md, "gap.stl"), band(0.5 * (ri + ro), 0.0, 0.5 * (ri + ro), zb, nseg), "gap")
 
     # LIGGGHTS variables
     rz = min(0.5 * a.refine_zone[0], R)
