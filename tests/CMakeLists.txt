@@ -93,7 +93,7 @@ set_tests_properties(example.rectangular_hopper PROPERTIES COST 200)
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
 set_tests_properties(balance.gas balance.discharge factor.insertion
-                     mcg.restart_discharge mcg.fuzz PROPERTIES PROCESSORS 2)
+                     mcg.restart_discharge mcg.fuzz adapt.levels PROPERTIES PROCESSORS 2)
 set_tests_properties(mcg.pairing mcg.conservation PROPERTIES PROCESSORS 3)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)

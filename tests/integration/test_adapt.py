@@ -68,6 +68,14 @@ class Adapt(unittest.TestCase):
         self.assertLessEqual(a["e"], ops[3] * (1 + 1e-9))
         print("kinetic energy %g J, growth work %g J" % (a["e"], ops[3]))
 
+    def test_two_ranks(self):
+        # the box is cut in z: the constriction's triangles live on the lower rank only and are
+        # gathered; the same levels and operations as on one rank
+        wd, out = H.run(scene(ADAPT + "\n"), nprocs=2, files={"square.stl": SQUARE})
+        self.assertEqual(levels_of(out, "lev"), {1.0: 64, 2.0: 9, 4.0: 1})
+        self.assertEqual(H.marked(out, "ops")[:2], [10, 7])
+        self.assertIn("(2 triangles)", out)
+
     def test_refinement_zone_keeps_priority(self):
         # a zone that refines everything above s = 90 mm to factor 1: the cube is not coarsened
         zone = "region fine block INF INF INF INF %g INF units box\nfix z all mcg/refine region fine target 1 every 10\n" % (
