@@ -73,6 +73,8 @@ VARIANTS = [
     # (l d_p) < 15, coarsen where N > 40; cap 0.1 %, rate 0.03 % (the defaults)
     mcg("mcg421_adapt", 0.02, 0.01, True, label="MCG 4/2/1 adaptive (N < 15)", seeds=SEEDS, grule="relax",
         grate="0.0003", adapt="1"),
+    mcg("mcg421_adapt10", 0.02, 0.01, True, label="MCG 4/2/1 adaptive (N < 10)", seeds=SEEDS, grule="relax",
+        grate="0.0003", adapt="1", aref="10"),
     # the paper's mixing of the contact parameters (the mean of the dampings) for mixed factors
     mcg("mcg421_params", 0.02, 0.01, False, label="relax, cap 0.1%, mixing params", seeds=SEEDS[:1],
         mixing="params"),
