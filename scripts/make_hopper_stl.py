@@ -12,8 +12,8 @@ dimensions (metres).
       cylinder of diameter D and height L above a cone whose wall makes the angle A
       (degrees) with the horizontal (the paper's 75 deg: 0.0672 m from D 0.04 to d 0.004),
       ending in an orifice tube of diameter d and length O; outlet.stl below it; opening.stl:
-      the orifice's entrance (a disc of diameter d at the cone's bottom, the constriction of
-      fix mcg/adapt)
+      the orifice tube's wall (the constriction of fix mcg/adapt: an entity inside the tube is
+      near it, so nothing coarsens on its way out)
 Each file holds only triangles; side walls that are planes are left to primitive walls.
 """
 import argparse
@@ -59,8 +59,7 @@ def conical(a):
     for k in range(n):
         out.append((c[0], ro[k], ro[(k + 1) % n]))
     write_stl(os.path.join(a.out, "outlet.stl"), out, "outlet")
-    ri = ring(0.5 * a.orifice, z_cone, n)
-    write_stl(os.path.join(a.out, "opening.stl"), [((0, 0, z_cone), ri[k], ri[(k + 1) % n]) for k in range(n)], "opening")
+    write_stl(os.path.join(a.out, "opening.stl"), band(0.5 * a.orifice, z_or, 0.5 * a.orifice, z_cone, n), "opening")
     print("z_cone_top %.6g z_top %.6g" % (z_cyl, z_cyl + a.height))
 
 
