@@ -623,8 +623,11 @@ class BadInput(unittest.TestCase):
 
     def test_overlapping_zones_refinement_wins(self):
         # documented priority: where a coarsening zone (target 2) overlaps a refinement zone
-        # (target 1), nothing is coarsened inside the refinement zone
-        s = base(lz=0.02) + fill(0.001, 0.3, 0.001, 0.019) + """
+        # (target 1), nothing is coarsened inside the refinement zone. A grain bundled above
+        # that settles into the zone is refined once it has grown: growth rate 0.1 % of the
+        # diameter per collision time, so that all have grown by the check (at the default
+        # 0.03 % one may still be growing there)
+        s = base(lz=0.02, rate=0.001) + fill(0.001, 0.3, 0.001, 0.019) + """
 run 20000
 region all2 block INF INF INF INF INF INF units box
 region low block INF INF INF INF INF 0.004 units box
