@@ -59,7 +59,9 @@ def conical(a):
     for k in range(n):
         out.append((c[0], ro[k], ro[(k + 1) % n]))
     write_stl(os.path.join(a.out, "outlet.stl"), out, "outlet")
-    write_stl(os.path.join(a.out, "opening.stl"), band(0.5 * a.orifice, z_or, 0.5 * a.orifice, z_cone, n), "opening")
+    # 32 segments: the distance to it is what counts (within 0.5 % of the radius), and its
+    # cost grows with its triangles
+    write_stl(os.path.join(a.out, "opening.stl"), band(0.5 * a.orifice, z_or, 0.5 * a.orifice, z_cone, 32), "opening")
     print("z_cone_top %.6g z_top %.6g" % (z_cyl, z_cyl + a.height))
 
 

@@ -207,6 +207,20 @@ class Constriction {
         r2 = std::max(r2, detail::dot3(d, d));
       }
     radius_ = std::sqrt(r2);
+    // each triangle's own bounding sphere (centroid, farthest vertex): distance() skips the
+    // triangles that cannot hold a nearer point than the nearest found so far
+    tc_.resize(tris_.size());
+    for (size_t t = 0; t < tris_.size(); ++t) {
+      TriSphere &q = tc_[t];
+      double rr = 0.0;
+      for (int k = 0; k < 3; ++k) q.c[k] = (tris_[t].a[k] + tris_[t].b[k] + tris_[t].c[k]) / 3.0;
+      for (const double *v : {tris_[t].a, tris_[t].b, tris_[t].c}) {
+        double d[3];
+        detail::sub3(v, q.c, d);
+        rr = std::max(rr, detail::dot3(d, d));
+      }
+      q.r = std::sqrt(rr);
+    }
   }
   bool empty() const { return tris_.empty(); }
   int size() const { return (int)tris_.size(); }
@@ -231,13 +245,27 @@ class Constriction {
   }
   double distance(const double *p) const
   {
-    double best = 1e300;
-    for (const Triangle &t : tris_) best = std::min(best, point_triangle_distance2(p, t));
-    return std::sqrt(best);
+    double best2 = 1e300, best = 1e150;
+    for (size_t t = 0; t < tris_.size(); ++t) {
+      double d[3];
+      detail::sub3(p, tc_[t].c, d);
+      const double reach = best + tc_[t].r;
+      if (detail::dot3(d, d) >= reach * reach) continue;  // no point of t is nearer than best
+      const double d2 = point_triangle_distance2(p, tris_[t]);
+      if (d2 < best2) {
+        best2 = d2;
+        best = std::sqrt(d2);
+      }
+    }
+    return best;
   }
 
  private:
   std::vector<Triangle> tris_;
+  struct TriSphere {
+    double c[3], r;
+  };
+  std::vector<TriSphere> tc_;
   double centre_[3] = {0.0, 0.0, 0.0}, ext_[3] = {0.0, 0.0, 0.0};
   double radius_ = 0.0;
 };
