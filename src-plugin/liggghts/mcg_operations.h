@@ -1,7 +1,7 @@
 /* liggghts-mcg: the two level changes, shared by the zone fixes and fix mcg/adapt.
    GPL-2.0-or-later, as LIGGGHTS.
 
-   Called in a fix's pre_exchange with an Entities session (mcg_entities.h): refine_entity
+   Called in a fix's pre_exchange with an Entities object (mcg_entities.h): refine_entity
    replaces one entity by the children of the sibling-free pattern (physics/refine_pattern.h);
    coarsen_candidates pairs the candidates of every rank (physics/pairing.h, the same pairs on
    any number of ranks) and bundles each pair into one grain of factor cbrt(2 n). */
