@@ -46,15 +46,7 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
       every_ = a.steps(iarg);
       iarg += 2;
     } else if (strcmp(k, "region") == 0) {
-      const char *id = a.value(iarg, "a region ID");
-      if (domain->find_region(id) < 0) {
-        snprintf(msg, sizeof msg, "unknown region '%s'", id);
-        error->fix_error(FLERR, this, msg);
-      }
-      delete[] region_id_;
-      region_id_ = new char[strlen(id) + 1];
-      strcpy(region_id_, id);
-      region_ = domain->regions[domain->find_region(id)];
+      set_region(a.value(iarg, "a region ID"));
       iarg += 2;
     } else if (strcmp(k, "constriction") == 0) {
       mesh_id_ = a.value(iarg, "the ID of a fix mesh/surface");

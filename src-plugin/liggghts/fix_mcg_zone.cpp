@@ -31,20 +31,11 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg, bool zone_keywords) :
   Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0),
   levels_checked_(-1), iarg_(3), t_zone_(0.0), t_run_start_(0.0), ndone_run_(0)
 {
-  char msg[300];
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "region") == 0) {
-      if (iarg + 1 >= narg) error->fix_error(FLERR, this, "keyword 'region' needs a region ID");
-      const int ir = domain->find_region(arg[iarg + 1]);
-      if (ir < 0) {
-        snprintf(msg, sizeof msg, "unknown region '%s'", arg[iarg + 1]);
-        error->fix_error(FLERR, this, msg);
-      }
-      region_ = domain->regions[ir];
-      region_id_ = new char[strlen(arg[iarg + 1]) + 1];
-      strcpy(region_id_, arg[iarg + 1]);
+      set_region(a.value(iarg, "a region ID"));
       iarg += 2;
     } else if (strcmp(arg[iarg], "target") == 0) {
       target_ = a.at_least(iarg, 1.0, "a factor");
@@ -73,6 +64,21 @@ FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg, bool zone_keywords) :
 }
 
 FixMcgZone::~FixMcgZone() { delete[] region_id_; }
+
+/* the zone's region, by ID (an unknown one is an error naming it) */
+void FixMcgZone::set_region(const char *id)
+{
+  const int ir = domain->find_region(id);
+  if (ir < 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "unknown region '%s'", id);
+    error->fix_error(FLERR, this, msg);
+  }
+  region_ = domain->regions[ir];
+  delete[] region_id_;
+  region_id_ = new char[strlen(id) + 1];
+  strcpy(region_id_, id);
+}
 
 int FixMcgZone::setmask() { return POST_INTEGRATE | PRE_EXCHANGE; }
 

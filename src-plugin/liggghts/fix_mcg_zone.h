@@ -54,6 +54,7 @@ class FixMcgZone : public Fix {
   // tell fix mcg/factor what a pass did (global count; default: all of the kind op())
   virtual void report_operations(bigint all);
 
+  void set_region(const char *id);  // keyword 'region'
   void check_levels();  // every present factor can reach the target (error otherwise)
   // local atoms an outlet (fix massflow/mesh delete_atoms yes) has marked for deletion at
   // this exchange: never refined or bundled
