@@ -67,6 +67,7 @@ mcg_integration_test(factor.lost test_factor Lost)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
+mcg_integration_test(transitions.growth_rate test_transitions GrowthRate)
 # flow-adaptive MCG: levels from the resolution number, hysteresis, zones keep priority
 mcg_integration_test(adapt.levels test_adapt Adapt)
 mcg_integration_test(adapt.bad_input test_adapt AdaptBadInput)

@@ -28,7 +28,7 @@ static const double SHRUNK = 1.0 - mcg::GROWN_TOL;  // radius below this fractio
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
   Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), walls_dirty_(true), max_overlap_ratio_(0.0), work_(0.0),
-  t_(0.0)
+  t_(0.0), last_eval_(-1)
 {}
 
 void Growth::init()
@@ -117,12 +117,16 @@ bool Growth::step(bool *reneighbor)
   *reneighbor = false;
   if (ngrow_global_ == 0) return false;
   // the relax and free rules need not look every step: a grower moves its neighbours by at
-  // most rate_step per step, so it is evaluated every s_.every steps (and at the step of each
-  // neighbour build, which follows every refinement or bundling) by s_.every rate steps;
+  // most rate_step per step, so it is evaluated every s_.every steps and at the step of each
+  // neighbour build (which follows every refinement or bundling), each time by the steps since
+  // the last look (at most s_.every: a build brings the look forward, it adds no growth);
   // the paper's rule re-inflates every step
   const bool rated = s_.rule != mcg::GrowthRule::Threshold;
   const int every = rated ? s_.every : 1;
   if (every > 1 && neighbor->ago % every != 0) return false;
+  const bigint now = update->ntimestep;
+  const int since = last_eval_ < 0 ? every : (int)std::min<bigint>(std::max<bigint>(now - last_eval_, 1), every);
+  last_eval_ = now;
   const double t0 = MPI_Wtime();
   int skin_used = 0;
   if (walls_dirty_) collect_wall_neighbours();
@@ -147,7 +151,7 @@ bool Growth::step(bool *reneighbor)
     if (relax) {
       // the relaxation time of the grower's own contact: a same-level partner of its mass
       const double tc = kii > 0.0 ? M_PI * std::sqrt(0.5 * rmass[i] / kii) : 0.0;
-      rate_step = every * mcg::relax_rate(s_.rate, r_reg, dt, tc);
+      rate_step = since * mcg::relax_rate(s_.rate, r_reg, dt, tc);
     }
     mcg::GrowthLimit g(r, r_reg, free_only ? 0.0 : s_.threshold, free_only ? 0.0 : rate_step);
     const std::vector<int> &nb = nb_[k];
@@ -187,7 +191,7 @@ bool Growth::step(bool *reneighbor)
                                   (x[i][2] - h[2]) * (x[i][2] - h[2]));
     const double budget = h[3] + half_skin - disp - r;
     g.cap(budget);
-    if (s_.steps > 1) g.cap(every * r_reg / s_.steps);
+    if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
     if (r_new > r) {
       // work done on the contacts (a growing neighbour counts its own increment)

@@ -36,7 +36,7 @@ class Growth : protected Pointers {
     int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth
     bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
     int every = 10;          // relax and free: growth evaluated every this many steps (and
-                             // right after each neighbour build), by that many rate steps
+                             // right after each neighbour build), by the steps since the last look
   };
 
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
@@ -72,6 +72,7 @@ class Growth : protected Pointers {
   double max_overlap_ratio_;
   double work_;
   double t_;
+  bigint last_eval_;  // step of the last growth look (-1: none yet)
 };
 
 }  // namespace LIGGGHTS_MCG

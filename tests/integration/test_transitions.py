@@ -1,11 +1,12 @@
 """Level transitions that do not stir: a grain refined or bundled in empty space keeps zero
 kinetic energy (its children never touch each other), and growth keeps the angular momentum
 I omega of every growing entity, so the paper's spin rules hold at the regular size."""
+import math
 import os
 import unittest
 
 import mcg_harness as H
-from test_mcg import DP, MP, base, single, state, STATE
+from test_mcg import DP, KN, MP, base, single, state, STATE
 
 # per-atom angular momentum about z of a sphere, I = 0.4 m r^2
 TRACK = """variable lz atom 0.4*mass*r^2*omegaz
@@ -144,3 +145,44 @@ run 3000
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class GrowthRate(unittest.TestCase):
+    """The relax rule grows a grower in contact at its stated rate, f x d_regular per collision
+    time, however often the neighbour lists are rebuilt (each build brings a growth look
+    forward; it must not add growth)."""
+
+    RATE, THR, GAP = 0.001, 0.1, 1.9 * DP
+
+    def radius_slope(self, neigh):
+        # a grain of l = 2 between a floor and a lid 1.9 d_p apart: its children, stacked two
+        # high and held in place (no time integration: the walls cannot push them away, which
+        # would open room for free growth), touch a wall at r = 0.45 d_p and must grow the last
+        # 0.05 d_p in contact, at the rate (the cap, 10 %, stays far off)
+        s = base(lx=0.02, ly=0.02, lz=self.GAP, boundary="f f f", growth=self.THR, gravity=False, lid=True,
+                 rule="relax", rate=self.RATE)
+        s += neigh + single(1, 0.01, 0.01, 0.5 * self.GAP, 2 * DP)
+        s += "unfix integr\nrun 1\n" + TRACK + """
+region zone block INF INF INF INF INF INF units box
+fix ref all mcg/refine region zone target 1 every 10
+run 3000
+""" + STATE.format(tag="after")
+        wd, out = H.run(s)
+        a = state(out, "after")
+        self.assertEqual(a["n"], 8)
+        self.assertEqual(a["shrunk"], 0, "children did not reach their regular size")
+        tr = H.read_table(os.path.join(wd, "track.txt"))
+        # the smallest radius over time, between 0.46 and 0.49 d_p (past the free jump)
+        pts = [(r[0], r[6]) for r in tr if 0.46 * DP <= r[6] <= 0.49 * DP]
+        self.assertGreater(len(pts), 100)
+        (s0, r0), (s1, r1) = pts[0], pts[-1]
+        return (r1 - r0) / ((s1 - s0) * 3e-6)
+
+    def test_rate_independent_of_neighbour_builds(self):
+        tc = math.pi * math.sqrt(0.5 * MP / KN)  # same-level contact of the regular mass (l2, l = 1)
+        expected = self.RATE * DP / tc           # radius growth per second
+        for name, neigh in (("builds when needed", ""),
+                            ("a build every step", "neigh_modify delay 0 every 1 check no\n")):
+            with self.subTest(neighbour=name):
+                slope = self.radius_slope(neigh)
+                self.assertAlmostEqual(slope / expected, 1.0, delta=0.03)
