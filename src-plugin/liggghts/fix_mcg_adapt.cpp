@@ -26,19 +26,19 @@
 using namespace LAMMPS_NS;
 
 namespace {
-const char *const KNOWN = "every, region, constriction, ladder, lmax, lmin, width, refine_below, coarsen_above, search, "
-                          "orient, seed";
+const char *const KNOWN = "every, region, constriction, ladder, lmax, lmin, width, refine_below, coarsen_above, coarsen, "
+                          "search, orient, seed";
 }
 
 FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
-  FixMcgZone(lmp, narg, arg, false), width_user_(0.0), width_(0.0), n_refine_(15.0), n_coarsen_(40.0), search_(2.0),
+  FixMcgZone(lmp, narg, arg, false), width_user_(0.0), width_(0.0), n_refine_(15.0), n_coarsen_(40.0), coarsen_(true), search_(2.0),
   nrefined_(0), ncoarsened_(0)
 {
   char msg[400];
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   std::vector<double> ladder;
   double lmax = 0.0, lmin = 0.0;
-  bool have_seed = false;
+  bool have_seed = false, have_coarsen_above = false;
   int iarg = iarg_;
   while (iarg < narg) {
     const char *k = arg[iarg];
@@ -77,6 +77,15 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(k, "coarsen_above") == 0) {
       n_coarsen_ = a.positive(iarg, "a resolution number");
+      have_coarsen_above = true;
+      iarg += 2;
+    } else if (strcmp(k, "coarsen") == 0) {
+      const char *v = a.value(iarg, "'yes' or 'no'");
+      if (strcmp(v, "yes") && strcmp(v, "no")) {
+        snprintf(msg, sizeof msg, "keyword 'coarsen' expects 'yes' or 'no', got '%s'", v);
+        error->fix_error(FLERR, this, msg);
+      }
+      coarsen_ = strcmp(v, "yes") == 0;
       iarg += 2;
     } else if (strcmp(k, "search") == 0) {
       search_ = a.positive(iarg, "a distance in regular diameters");
@@ -123,7 +132,9 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
                "or 8 entities)", ladder_.level(k - 1), ladder_.level(k));
       error->fix_error(FLERR, this, msg);
     }
-  if (!mcg::ladder_hysteresis_ok(ladder_, n_refine_, n_coarsen_)) {
+  if (!coarsen_ && have_coarsen_above)
+    error->fix_error(FLERR, this, "keyword 'coarsen_above' has no effect with 'coarsen no': give one of them");
+  if (coarsen_ && !mcg::ladder_hysteresis_ok(ladder_, n_refine_, n_coarsen_)) {
     snprintf(msg, sizeof msg, "coarsen_above %g must exceed refine_below %g times the ladder's largest step %g (%g): "
              "an entity that has just refined would coarsen again", n_coarsen_, n_refine_, ladder_.largest_step(),
              n_refine_ * ladder_.largest_step());
@@ -196,7 +207,10 @@ void FixMcgAdapt::setup(int vflag)
     int n = snprintf(line, sizeof line, "%s %s: constriction %s (%d triangles), width %g, ladder", style, id,
                      mesh_id_.c_str(), constriction_.size(), width_);
     for (int k = 0; k < ladder_.size() && n < (int)sizeof line - 20; ++k) n += snprintf(line + n, sizeof line - n, " %g", ladder_.level(k));
-    snprintf(line + n, sizeof line - n, "; refine where N < %g, coarsen where N > %g", n_refine_, n_coarsen_);
+    if (coarsen_)
+      snprintf(line + n, sizeof line - n, "; refine where N < %g, coarsen where N > %g", n_refine_, n_coarsen_);
+    else
+      snprintf(line + n, sizeof line - n, "; refine where N < %g, never coarsen", n_refine_);
     if (screen) fprintf(screen, "%s\n", line);
     if (logfile) fprintf(logfile, "%s\n", line);
   }
@@ -225,11 +239,12 @@ mcg::AdaptDecision FixMcgAdapt::decide(int i)
   constriction_.bounds(atom->x[i], lo, hi);
   const double d_ref = mcg::refine_distance(n_refine_, width_, l, dp);
   const double d_coa = mcg::coarsen_distance(n_coarsen_, width_, l, dp);
-  const bool can_refine = ladder_.finer(l) > 0.0, can_coarsen = ladder_.coarser(l) > 0.0;
+  const bool can_refine = ladder_.finer(l) > 0.0, can_coarsen = coarsen_ && ladder_.coarser(l) > 0.0;
   if (ladder_.is_level(l) && (!can_refine || lo >= d_ref) && (!can_coarsen || hi <= d_coa)) return {mcg::AdaptAction::Keep, l};
   const double s = constriction_.distance(atom->x[i]);
   mcg::AdaptDecision d = mcg::adapt_decision(ladder_, l, mcg::resolution_number(s, width_, l, dp), n_refine_, n_coarsen_);
-  if (d.action == mcg::AdaptAction::Coarsen && refined_by_zone(i, mcg::bundled_factor(l))) d.action = mcg::AdaptAction::Keep;
+  if (d.action == mcg::AdaptAction::Coarsen && (!coarsen_ || refined_by_zone(i, mcg::bundled_factor(l))))
+    d.action = mcg::AdaptAction::Keep;
   return d;
 }
 

@@ -2,7 +2,7 @@
 
    fix ID group mcg/adapt every N constriction MESH (ladder l1 l2 ... | lmax L lmin F)
                           [region R] [width w] [refine_below Nr] [coarsen_above Nc] [search s]
-                          [orient axes|random] [seed S]
+                          [coarsen yes|no] [orient axes|random] [seed S]
 
    Every N steps each entity of the group (inside region R, if given) whose factor lies on the
    ladder gets its resolution number N = (s + w) / (l d_p) from its distance s to the
@@ -10,7 +10,7 @@
    constriction's width w (by default the smallest extent of its bounding box that is not
    flat), and refines one ladder step where N < Nr (default 15), coarsens one step, pairwise
    as fix mcg/coarsen, where N > Nc (default 40). Nc must exceed Nr times the ladder's largest
-   step (hysteresis). The changes themselves are those of fix mcg/refine and fix mcg/coarsen
+   step (hysteresis); 'coarsen no' makes it refine only. The changes themselves are those of fix mcg/refine and fix mcg/coarsen
    (mcg_operations.h). Entities that a refinement zone would refine are never coarsened here:
    a user's zones keep priority. physics/adapt.h holds the criterion. */
 #ifdef FIX_CLASS
@@ -57,6 +57,7 @@ class FixMcgAdapt : public FixMcgZone {
   mcg::Constriction constriction_;
   double width_user_, width_;
   double n_refine_, n_coarsen_;
+  bool coarsen_;  // 'coarsen no': refine only
   double search_;
   LIGGGHTS_MCG::RefineOptions refine_opt_;
   std::vector<class FixMcgRefine *> refiners_;

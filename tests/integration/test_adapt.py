@@ -85,6 +85,13 @@ class Adapt(unittest.TestCase):
         self.assertEqual(lev, {1.0: 72, 2.0: 8, 4.0: 1})
         self.assertEqual(H.marked(out, "ops")[1], 0)
 
+    def test_refine_only(self):
+        # coarsen no: the cube of eight keeps its factor; the refinements are those above
+        wd, out = H.run(scene(ADAPT + " coarsen no\n"), files={"square.stl": SQUARE})
+        self.assertEqual(levels_of(out, "lev"), {1.0: 72, 2.0: 8, 4.0: 1})
+        self.assertEqual(H.marked(out, "ops")[:2], [10, 0])
+        self.assertIn("never coarsen", out)
+
     def test_region_restricts(self):
         # adapt only below s = 20 mm: the grain at 40 mm and the cube keep their factors
         reg = "region low block INF INF INF INF INF %g units box\n" % (ZC + 0.02)
@@ -118,6 +125,9 @@ class AdaptBadInput(unittest.TestCase):
         self.fails(a + "constriction cm ladder 4 2 1 target 2", "mcg/adapt", "unknown keyword 'target'")
         self.fails("fix ad all mcg/adapt constriction cm ladder 4 2 1", "mcg/adapt", "keyword 'every' is required")
         self.fails(a + "constriction cm ladder 4 2 0.5", "'ladder': a factor must be >= 1, got '0.5'")
+        self.fails(a + "constriction cm ladder 4 2 1 coarsen maybe", "mcg/adapt", "'coarsen' expects 'yes' or 'no', got 'maybe'")
+        self.fails(a + "constriction cm ladder 4 2 1 coarsen no coarsen_above 50", "mcg/adapt",
+                   "'coarsen_above' has no effect with 'coarsen no'")
 
 
 if __name__ == "__main__":
