@@ -43,7 +43,7 @@ def loop_time(binary, model, args, extra=()):
     if len(times) < 2:
         sys.exit("benchmark run failed (%s %s):\n%s" % (binary, model, out[-3000:]))
     t, steps, atoms = times[-1]
-    share = re.findall(r"in growth \(([0-9.]+)% of the run\)", out)
+    share = re.findall(r"in growth \(([0-9.]+)% of the run[):]", out)
     if share:
         print("  growth: %s%% of the timed run" % share[-1])
     if "unoptimized" in out.lower():

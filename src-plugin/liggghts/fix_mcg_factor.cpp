@@ -430,15 +430,19 @@ void FixMcgFactor::post_run()
 {
   if (growth_ <= 0.0) return;
   const double total = MPI_Wtime() - t_run_start_;
-  double t = 0.0, tl = growth_unit_->seconds();
+  // the slowest rank's collecting and growing times (each its own maximum)
+  const double tc = growth_unit_->collect_seconds();
+  double tl[2] = {tc, growth_unit_->seconds() - tc}, tm[2] = {0.0, 0.0};
   const double w = growth_unit_->work();
-  MPI_Allreduce(&tl, &t, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(tl, tm, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double t[2] = {tm[0] + tm[1], tm[0]};
   if (comm->me == 0 && total > 0.0) {
-    char line[400];
-    snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run), work done by "
-             "growth %.4g J; %ld refinements, %ld coarsenings so far",
-             id, mcg::growth_rule_name(growth_unit_->settings().rule), t, 100.0 * t / total, w, (long)nrefine_,
-             (long)ncoarsen_);
+    char line[500];
+    snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
+             "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
+             "coarsenings so far",
+             id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
+             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
     mcg_log_line(screen, logfile, line);
   }
 }

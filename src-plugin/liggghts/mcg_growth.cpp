@@ -28,7 +28,7 @@ static const double SHRUNK = 1.0 - mcg::GROWN_TOL;  // radius below this fractio
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
   Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), walls_dirty_(true), max_overlap_ratio_(0.0), work_(0.0),
-  t_(0.0), last_eval_(-1)
+  t_(0.0), t_collect_(0.0), last_eval_(-1)
 {}
 
 void Growth::init()
@@ -83,7 +83,9 @@ void Growth::collect()
       }
     }
   }
-  t_ += MPI_Wtime() - t0;
+  const double dt_collect = MPI_Wtime() - t0;
+  t_ += dt_collect;
+  t_collect_ += dt_collect;
 }
 
 /* mesh triangles near each grower, from the walls' own neighbour lists (built in pre_force) */

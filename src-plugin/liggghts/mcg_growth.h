@@ -52,8 +52,9 @@ class Growth : protected Pointers {
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   double work() const { return work_; }         // J, done by all growers so far (same on every rank)
   void set_work(double w) { work_ = w; }        // restart
-  double seconds() const { return t_; }
-  void reset_seconds() { t_ = 0.0; }
+  double seconds() const { return t_; }                  // collecting and growing
+  double collect_seconds() const { return t_collect_; }  // of which collecting at builds
+  void reset_seconds() { t_ = t_collect_ = 0.0; }
 
  private:
   void collect_wall_neighbours();
@@ -71,7 +72,7 @@ class Growth : protected Pointers {
   bool walls_dirty_;
   double max_overlap_ratio_;
   double work_;
-  double t_;
+  double t_, t_collect_;
   bigint last_eval_;  // step of the last growth look (-1: none yet)
 };
 
