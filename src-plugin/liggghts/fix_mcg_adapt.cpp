@@ -80,23 +80,13 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
       have_coarsen_above = true;
       iarg += 2;
     } else if (strcmp(k, "coarsen") == 0) {
-      const char *v = a.value(iarg, "'yes' or 'no'");
-      if (strcmp(v, "yes") && strcmp(v, "no")) {
-        snprintf(msg, sizeof msg, "keyword 'coarsen' expects 'yes' or 'no', got '%s'", v);
-        error->fix_error(FLERR, this, msg);
-      }
-      coarsen_ = strcmp(v, "yes") == 0;
+      coarsen_ = !a.second_of(iarg, "yes", "no");
       iarg += 2;
     } else if (strcmp(k, "search") == 0) {
       search_ = a.positive(iarg, "a distance in regular diameters");
       iarg += 2;
     } else if (strcmp(k, "orient") == 0) {
-      const char *v = a.value(iarg, "'axes' or 'random'");
-      if (strcmp(v, "axes") && strcmp(v, "random")) {
-        snprintf(msg, sizeof msg, "keyword 'orient' expects 'axes' or 'random', got '%s'", v);
-        error->fix_error(FLERR, this, msg);
-      }
-      refine_opt_.random = strcmp(v, "random") == 0;
+      refine_opt_.random = a.second_of(iarg, "axes", "random");
       iarg += 2;
     } else if (strcmp(k, "seed") == 0) {
       refine_opt_.seed = (unsigned long long)a.integer(iarg, 1, "a positive integer");

@@ -21,32 +21,20 @@
 
 using namespace LAMMPS_NS;
 
-/* the value of keyword arg[iarg], one of two words: true for the second; anything else is an
-   error naming the keyword, both words and what was given */
-bool FixMcgRefine::second_of(char **arg, int narg, int iarg, const char *first, const char *second)
-{
-  const char *v = iarg + 1 < narg ? arg[iarg + 1] : "";
-  if (strcmp(v, first) && strcmp(v, second)) {
-    char msg[200];
-    snprintf(msg, sizeof msg, "keyword '%s' expects '%s' or '%s', got '%s'", arg[iarg], first, second, v);
-    error->fix_error(FLERR, this, msg);
-  }
-  return strcmp(v, second) == 0;
-}
-
 FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false), random_(false), seed_(0)
 {
   char msg[200];
+  const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   int iarg = iarg_;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "pattern") == 0) {
-      touching_ = second_of(arg, narg, iarg, "paper", "touching");
+      touching_ = a.second_of(iarg, "paper", "touching");
       iarg += 2;
     } else if (strcmp(arg[iarg], "orient") == 0) {
-      random_ = second_of(arg, narg, iarg, "axes", "random");
+      random_ = a.second_of(iarg, "axes", "random");
       iarg += 2;
     } else if (strcmp(arg[iarg], "seed") == 0) {
-      seed_ = (unsigned long long)LIGGGHTS_MCG::FixArgs(error, this, narg, arg).integer(iarg, 1, "a positive integer");
+      seed_ = (unsigned long long)a.integer(iarg, 1, "a positive integer");
       iarg += 2;
     } else {
       snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern, orient, seed)", arg[iarg]);

@@ -35,7 +35,6 @@ class FixMcgRefine : public FixMcgZone {
   FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Refine; }
 
  private:
-  bool second_of(char **arg, int narg, int iarg, const char *first, const char *second);
   bool touching_;  // the earlier, touching pattern (comparison runs)
   bool random_;    // orient random: each pattern turned by its own uniform rotation
   unsigned long long seed_;

@@ -87,6 +87,15 @@ class FixArgs {
 
   int steps(int iarg, const char *what = "a number of steps") const { return integer(iarg, 1, what); }
 
+  /* one of two words: true for the second ("keyword 'K' expects 'A' or 'B', got 'V'") */
+  bool second_of(int iarg, const char *first, const char *second) const
+  {
+    const std::string v = iarg + 1 < narg_ ? arg_[iarg + 1] : "";
+    if (v != first && v != second)
+      fail(std::string("keyword '") + arg_[iarg] + "' expects '" + first + "' or '" + second + "', got '" + v + "'");
+    return v == second;
+  }
+
  private:
   void bad(int iarg, const std::string &rule) const
   {
