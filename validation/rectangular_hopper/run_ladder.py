@@ -67,8 +67,10 @@ VARIANTS = [
         grule="relax", grate="0.0003"),
     mcg("mcg421_thr15_rate03", 0.02, 0.01, True, thr="0.015", label="relax, cap 1.5%, rate 0.03%",
         seeds=SEEDS, grule="relax", grate="0.0003"),
+    mcg("mcg421_rate03_every30", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%, looks every 30",
+        seeds=SEEDS, grule="relax", grate="0.0003", gevery="30"),
     mcg("mcg421_thr15_rate03_every30", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%, looks every 30",
-        seeds=SEEDS[:1], grule="relax", grate="0.0003", gevery="30"),
+        seeds=SEEDS, grule="relax", grate="0.0003", gevery="30"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
     # flow-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the slot + S) /
