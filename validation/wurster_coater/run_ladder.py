@@ -256,7 +256,8 @@ def cmd_run(a):
 
 
 def archive_path(size, name):
-    return os.path.join(result_dir(size), "runs", name + ".tar.xz")
+    """<size>/runs/<name>.tar.xz (tiny too: its run folders live in runs/, which is not kept)"""
+    return os.path.join(HERE, size, "runs", name + ".tar.xz")
 
 
 def unpack(size, name):
