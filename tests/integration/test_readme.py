@@ -1,5 +1,7 @@
 """The README's quick-start input runs as written: the grains below the zone are refined,
-the represented primaries stay exact, and the bed ends at rest with its children grown."""
+the represented primaries stay exact, and the bed ends at rest with its children grown (at
+the default growth rate, 0.03 % of the diameter per collision time, 95 of 3,910 were still
+growing at 30,000 steps and 51 at 38,000: the block runs 40,000; the bound is 2 %)."""
 import os
 import unittest
 
@@ -44,7 +46,7 @@ class QuickStart(unittest.TestCase):
         self.assertEqual(atoms, n0 + 7 * refinements, "each refinement adds 7 entities")
         self.assertLess(growing, 0.02 * atoms, "children still shrunk at the end: %d" % growing)
         self.assertLess(ke, 1e-6, "the bed has not come to rest (KE %g J)" % ke)
-        self.assertTrue(os.path.exists(os.path.join(wd, "dump.30000.txt")))
+        self.assertTrue(os.path.exists(os.path.join(wd, "dump.40000.txt")))
 
 
 if __name__ == "__main__":
