@@ -27,6 +27,15 @@ fix track all ave/time 1 1 1 v_ket v_ker v_lzt v_wmax v_wmin v_rmin v_nsh file t
 """
 
 
+# after one step, every grain is refined toward factor 1 (checked every 10 steps) and tracked
+# for 3000 steps; the state is printed as 'MCG after'
+REFINE_ALL = "run 1\n" + TRACK + """
+region zone block INF INF INF INF INF INF units box
+fix ref all mcg/refine region zone target 1 every 10
+run 3000
+""" + STATE.format(tag="after")
+
+
 def empty_space(rule, threshold, law="l2", skin=0.0003):
     return base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", law=law, growth=threshold, gravity=False,
                 floor=False, rule=rule, skin=skin)
@@ -91,11 +100,7 @@ class SpinThroughGrowth(unittest.TestCase):
 
     def test_refined_spinning_grain(self):
         s = empty_space("relax", 0.015) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
-        s += "run 1\n" + TRACK + """
-region zone block INF INF INF INF INF INF units box
-fix ref all mcg/refine region zone target 1 every 10
-run 3000
-""" + STATE.format(tag="after")
+        s += REFINE_ALL
         wd, out = H.run(s)
         a = state(out, "after")
         self.assertEqual(a["n"], 8)
@@ -162,11 +167,7 @@ class GrowthRate(unittest.TestCase):
         s = base(lx=0.02, ly=0.02, lz=self.GAP, boundary="f f f", growth=self.THR, gravity=False, lid=True,
                  rule="relax", rate=self.RATE)
         s += neigh + single(1, 0.01, 0.01, 0.5 * self.GAP, 2 * DP)
-        s += "unfix integr\nrun 1\n" + TRACK + """
-region zone block INF INF INF INF INF INF units box
-fix ref all mcg/refine region zone target 1 every 10
-run 3000
-""" + STATE.format(tag="after")
+        s += "unfix integr\n" + REFINE_ALL
         wd, out = H.run(s)
         a = state(out, "after")
         self.assertEqual(a["n"], 8)
