@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <algorithm>
+#include <utility>
 
 #include "atom.h"
 #include "comm.h"
@@ -27,8 +28,8 @@ using namespace LIGGGHTS_MCG;
 static const double SHRUNK = 1.0 - mcg::GROWN_TOL;  // radius below this fraction of the regular one: growing
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
-  Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), walls_dirty_(true), max_overlap_ratio_(0.0), work_(0.0),
-  t_(0.0), t_collect_(0.0), last_eval_(-1)
+  Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), slack_(0.0), near_ok_(false), walls_dirty_(true),
+  max_overlap_ratio_(0.0), work_(0.0), t_(0.0), t_collect_(0.0), last_eval_(-1)
 {}
 
 void Growth::init()
@@ -58,34 +59,92 @@ void Growth::collect()
     if (radius[i] < factor_->regular_radius(i) * SHRUNK) grow_.push_back(i);
   bigint mine = grow_.size();
   MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  nb_.assign(grow_.size(), std::vector<int>());
-  tri_.assign(grow_.size(), std::vector<TriRef>());
-  hold_.resize(4 * grow_.size());
+  const size_t ng = grow_.size();
+  tri_.assign(ng, std::vector<TriRef>());
+  hold_.resize(4 * ng);
+  slot_.assign(nlocal, -1);
+  for (size_t k = 0; k < ng; ++k) {
+    slot_[grow_[k]] = (int)k;
+    for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
+    hold_[4 * k + 3] = radius[grow_[k]];
+  }
+  // regular radii of all local and ghost atoms (they change only with a level, which
+  // re-neighbours): a look reads them for every neighbour
+  const int nall = nlocal + atom->nghost;
+  rreg_.resize(nall);
+  for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
   walls_dirty_ = true;
   max_overlap_ratio_ = 0.0;
-  if (!grow_.empty()) {
-    std::vector<int> slot(nlocal, -1);
-    for (size_t k = 0; k < grow_.size(); ++k) {
-      slot[grow_[k]] = (int)k;
-      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
-      hold_[4 * k + 3] = radius[grow_[k]];
-    }
-    // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks
+  // the near lists leave a quarter of the skin for motion: they hold until some atom has
+  // moved by an eighth of it, a quarter of what a neighbour build allows
+  slack_ = 0.25 * neighbor->skin;
+  select_near();
+  const double dt_collect = MPI_Wtime() - t0;
+  t_ += dt_collect;
+  t_collect_ += dt_collect;
+}
+
+/* grower i's neighbour j (local or ghost, from the pair list) is near when it may come within
+   the look's reach before some atom has moved by slack/2 (mcg::near_reach) */
+void Growth::select_near()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **const x = atom->x;
+  const double *const radius = atom->radius;
+  xnear_.resize(3 * (size_t)nall);
+  for (int j = 0; j < nall; ++j)
+    for (int d = 0; d < 3; ++d) xnear_[3 * j + d] = x[j][d];
+  const size_t ng = grow_.size();
+  near_start_.assign(ng + 1, 0);
+  near_.clear();
+  if (ng > 0) {
+    auto is_near = [&](int i, int j) {
+      const double r = radius[i], r_reg = rreg_[i], r_reg_j = rreg_[j];
+      const bool growing_j = radius[j] < r_reg_j * SHRUNK;
+      const double reach = mcg::near_reach(r, r_reg, radius[j], r_reg_j, growing_j, slack_);
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      return dx * dx + dy * dy + dz * dz < reach * reach;
+    };
+    // the pair's half list (newton off): each local pair once, local-ghost pairs on both
+    // ranks. The near pairs in list order, then sorted by grower (stable).
+    std::vector<std::pair<int, int> > pairs;  // (grower slot, neighbour)
     NeighList *list = force->pair->list;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       const int *const jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
+      const int si = slot_[i];
       for (int jj = 0; jj < jnum; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
-        if (slot[i] >= 0) nb_[slot[i]].push_back(j);
-        if (j < nlocal && slot[j] >= 0) nb_[slot[j]].push_back(i);
+        const int sj = j < nlocal ? slot_[j] : -1;
+        if (si < 0 && sj < 0) continue;
+        if (si >= 0 && is_near(i, j)) pairs.emplace_back(si, j);
+        if (sj >= 0 && is_near(j, i)) pairs.emplace_back(sj, i);
       }
     }
+    for (const auto &pr : pairs) ++near_start_[pr.first + 1];
+    for (size_t k = 0; k < ng; ++k) near_start_[k + 1] += near_start_[k];
+    near_.resize(pairs.size());
+    std::vector<int> fill(near_start_.begin(), near_start_.end() - 1);
+    for (const auto &pr : pairs) near_[fill[pr.first]++] = pr.second;
   }
-  const double dt_collect = MPI_Wtime() - t0;
-  t_ += dt_collect;
-  t_collect_ += dt_collect;
+  near_ok_ = true;
+}
+
+/* the near lists hold while no atom has moved by slack/2 since they were taken (a pair then
+   closes by less than the slack); a margin of 1e-9 of the slack keeps the rounding out */
+bool Growth::near_valid() const
+{
+  if (!near_ok_) return false;
+  const int nall = atom->nlocal + atom->nghost;
+  if (xnear_.size() != 3 * (size_t)nall) return false;
+  double **const x = atom->x;
+  const double lim = 0.25 * slack_ * slack_ * (1.0 - 1e-9);
+  for (int j = 0; j < nall; ++j) {
+    const double dx = x[j][0] - xnear_[3 * j], dy = x[j][1] - xnear_[3 * j + 1], dz = x[j][2] - xnear_[3 * j + 2];
+    if (dx * dx + dy * dy + dz * dz >= lim) return false;
+  }
+  return true;
 }
 
 /* mesh triangles near each grower, from the walls' own neighbour lists (built in pre_force) */
@@ -132,6 +191,7 @@ bool Growth::step(bool *reneighbor)
   const double t0 = MPI_Wtime();
   int skin_used = 0;
   if (walls_dirty_) collect_wall_neighbours();
+  if (!near_valid()) select_near();
   double **const x = atom->x;
   double **const omega = atom->omega;
   double *const radius = atom->radius;
@@ -156,17 +216,24 @@ bool Growth::step(bool *reneighbor)
       rate_step = since * mcg::relax_rate(s_.rate, r_reg, dt, tc);
     }
     mcg::GrowthLimit g(r, r_reg, free_only ? 0.0 : s_.threshold, free_only ? 0.0 : rate_step);
-    const std::vector<int> &nb = nb_[k];
-    dist.resize(nb.size());
-    for (size_t q = 0; q < nb.size(); ++q) {
+    const int *const nb = near_.data() + near_start_[k];
+    const int nnb = near_start_[k + 1] - near_start_[k];
+    dist.resize(nnb);
+    for (int q = 0; q < nnb; ++q) {
       const int j = nb[q];
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      const bool growing_j = radius[j] < factor_->regular_radius(j) * SHRUNK;
       // a neighbour that i cannot touch even at its regular radius (a growing one: sharing
       // the gap) changes nothing: skip it without the square root. The skin of the neighbour
-      // list is set by the largest grains, so most neighbours of a fine grower are such.
-      const double reach = growing_j ? 2.0 * r_reg - r + radius[j] : r_reg + radius[j];
+      // list is set by the largest grains, so many neighbours of a fine grower are such; the
+      // larger of the two reaches is tested first, without looking up j's regular radius.
+      const double reach_any = mcg::look_reach(r, r_reg, radius[j], true);
+      if (d2 >= reach_any * reach_any) {
+        dist[q] = HUGE_VAL;
+        continue;
+      }
+      const bool growing_j = radius[j] < rreg_[j] * SHRUNK;
+      const double reach = growing_j ? reach_any : mcg::look_reach(r, r_reg, radius[j], false);
       if (d2 >= reach * reach) {
         dist[q] = HUGE_VAL;
         continue;
@@ -197,7 +264,7 @@ bool Growth::step(bool *reneighbor)
     const double r_new = g.radius();
     if (r_new > r) {
       // work done on the contacts (a growing neighbour counts its own increment)
-      for (size_t q = 0; q < nb.size(); ++q) {
+      for (int q = 0; q < nnb; ++q) {
         const int j = nb[q];
         if (r_new + radius[j] > dist[q])
           work += mcg::growth_work(kn(type[i], type[j], level[i], level[j]), r, r_new, radius[j], dist[q]);

@@ -6,7 +6,14 @@
    far as the chosen rule allows, keeps its angular momentum (I omega) while the radius
    changes, and adds up the elastic energy the growth put into the contacts (the work done
    by growth, J). The owning fix sends the ghosts the new radii and forces a re-neighbouring
-   when growth used up the skin. */
+   when growth used up the skin.
+
+   A look visits only each grower's near neighbours: those that may come within its reach
+   (its regular radius plus theirs, see step()) before some atom has moved by half a slack
+   distance (a quarter of the skin). The pair list holds all within the skin, which the largest
+   grains set, so for a fine grower it holds several times as many; the near lists are taken
+   from it at each build and again whenever some atom has moved by half the slack. What a look
+   computes is unchanged: the neighbours left out are exactly ones that it would skip. */
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
@@ -63,8 +70,18 @@ class Growth : protected Pointers {
   FixMcgFactor *factor_;
   Settings s_;
   bigint ngrow_global_;
+  void select_near();  // the near lists from the pair list, and the positions they hold for
+  bool near_valid() const;
+
   std::vector<int> grow_;                   // local shrunk atoms
-  std::vector<std::vector<int> > nb_;       // their neighbours (local + ghost) from the pair list
+  std::vector<int> slot_;                   // per local atom: its index in grow_, or -1
+  std::vector<double> rreg_;                // per local and ghost atom: its regular radius
+  // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
+  // near_start_[k + 1])
+  std::vector<int> near_start_, near_;
+  std::vector<double> xnear_;               // x of every local and ghost atom when near_ was taken
+  double slack_;                            // distance the near lists leave for motion (0: off)
+  bool near_ok_;                            // near_ was taken (false until the first collect)
   std::vector<double> hold_;                // x, y, z, r at the last neighbour build
   struct TriRef { FixMeshSurface *mesh; int tri; };
   std::vector<std::vector<TriRef> > tri_;

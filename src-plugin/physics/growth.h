@@ -110,6 +110,24 @@ class GrowthLimit {
   double r_, r_reg_, bound_, touch_, allow_, rate_step_, max_overlap_, cap_;
 };
 
+/* The reach of a look: grower i (radius r, regular r_reg) can touch neighbour j (radius rj)
+   this step only within this centre distance; a growing j shares the gap, so i may take up to
+   the whole of it (see neighbour()). Beyond it j changes nothing. */
+inline double look_reach(double r, double r_reg, double rj, bool growing_j)
+{
+  return growing_j ? 2.0 * r_reg - r + rj : r_reg + rj;
+}
+
+/* The near list's distance: a neighbour j beyond it when the list is taken stays beyond the
+   look's reach until some entity has moved by slack/2 (the pair closes by less than the slack)
+   or a neighbour build: radii only grow between builds (r up to r_reg, rj up to its regular
+   r_reg_j, or more if it is already above it), and a j that stops growing has the smaller
+   reach. */
+inline double near_reach(double r, double r_reg, double rj, double r_reg_j, bool growing_j, double slack)
+{
+  return (growing_j ? 2.0 * r_reg - r : r_reg) + std::max(rj, r_reg_j) + slack;
+}
+
 /* elastic energy a radius change r -> r_new stores in one linear contact of stiffness k with
    a sphere of radius rj at centre distance dist (a wall: rj = 0, dist = the wall distance) */
 inline double growth_work(double k, double r, double r_new, double rj, double dist)

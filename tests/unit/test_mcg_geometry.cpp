@@ -6,6 +6,7 @@
 #include <random>
 
 #include "growth.h"
+#include "tolerances.h"
 #include "pairing.h"
 #include "refine_pattern.h"
 
@@ -317,6 +318,45 @@ TEST(Growth, WorkIsTheElasticEnergyAddedAndSpinKeepsAngularMomentum)
   EXPECT_NEAR(0.4 * r2 * r2 * (w * spin_scale(r, r2)), 0.4 * r * r * w, 1e-14);
 }
 
+
+TEST(Growth, NearListLeavesOutOnlyNeighboursBeyondEveryLaterReach)
+{
+  // a neighbour left out of the near list (centre distance >= near_reach when the list is
+  // taken) must stay beyond the look's reach while both have moved by less than slack/2 and
+  // radii have grown in any allowed way: j up to its regular radius, a growing j possibly
+  // stopping; i up to its regular radius
+  std::mt19937 rng(20261219);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double shrunk = 1.0 - GROWN_TOL;
+  int worst_case_touches = 0;  // of the cases below where it can
+  for (int n = 0; n < 200000; ++n) {
+    const double r_reg = 0.5 + 1.5 * u(rng), r = r_reg * (0.2 + 0.8 * u(rng));
+    const double r_reg_j = 0.5 + 3.5 * u(rng);
+    const bool growing_j = u(rng) < 0.5;
+    const double rj = growing_j ? r_reg_j * (0.2 + (shrunk - 0.2) * u(rng)) : r_reg_j * (shrunk + (1.0 - shrunk) * u(rng));
+    const double slack = n % 10 == 0 ? 0.0 : u(rng);
+    const double d0 = near_reach(r, r_reg, rj, r_reg_j, growing_j, slack) * (1.0 + (n % 3 == 0 ? 0.0 : 0.1 * u(rng)));
+    // how much looser than the look's reach the list is: the slack and j's growth to come
+    EXPECT_NEAR(near_reach(r, r_reg, rj, r_reg_j, growing_j, slack) - look_reach(r, r_reg, rj, growing_j),
+                slack + std::max(0.0, r_reg_j - rj), 1e-12);
+    // later: the worst approach (head on, each by just under slack/2) and some growth
+    const double d1 = d0 - slack * (1.0 - 1e-9);
+    const double r1 = n % 4 == 0 ? r_reg : r + (r_reg - r) * u(rng);
+    const double rj1 = n % 5 == 0 ? std::max(rj, r_reg_j) : rj + (std::max(rj, r_reg_j) - rj) * u(rng);
+    const bool growing_j1 = growing_j && rj1 < r_reg_j * shrunk;
+    ASSERT_GE(d1, look_reach(r1, r_reg, rj1, growing_j1) - 1e-12 * d0)
+        << "r " << r << " r_reg " << r_reg << " rj " << rj << " r_reg_j " << r_reg_j << " growing " << growing_j;
+    // the bound is tight: a growing j at the list's distance that grows to just below its
+    // regular radius while i does not grow comes into reach after a head-on approach of a
+    // little more than the slack
+    if (growing_j && slack > 0.1) {
+      const double rj_end = r_reg_j * shrunk * (1.0 - 1e-12);
+      const double d_end = near_reach(r, r_reg, rj, r_reg_j, true, slack) - slack * (1.0 + 1e-6);
+      if (d_end < look_reach(r, r_reg, rj_end, rj_end < r_reg_j * shrunk)) ++worst_case_touches;
+    }
+  }
+  EXPECT_GT(worst_case_touches, 40000);
+}
 
 TEST(Growth, FreeRuleNeverCreatesOverlap)
 {
