@@ -357,19 +357,48 @@ def collect(a):
     return rows
 
 
-def write_csv(rows, argv, size="tiny"):
+def carried(size, rows):
+    """the rows of the committed results.csv for the variants that have no run folder here (not
+    kept, no archive: the earlier tiny runs), in the ladder's order, to be written again as
+    they were"""
+    path = os.path.join(result_dir(size), "results.csv")
+    if not os.path.exists(path):
+        return {}
+    have = {r["name"] for r in rows}
+    with open(path, newline="") as f:
+        old = {r[0]: r for r in csv.reader(line for line in f if not line.startswith("#")) if r and r[0] != "name"}
+    return {v.name: old[v.name] for v in variants(size) if v.name not in have and v.name in old}
+
+
+def carried_ref(row):
+    """the reference's numbers from its results.csv row (for the deltas of the new rows)"""
+    num = lambda i: float(row[i]) if row[i] not in ("", "nan") else float("nan")
+    cpu, dem = num(17), num(19)
+    return {"name": row[0], "mean_residence_s": 1e-3 * num(5), "circulation_kg_s": 1e-3 * num(8),
+            "entities_mean": num(13), "cpu_s": cpu, "dem": dem / cpu if cpu else float("nan")}
+
+
+def write_csv(rows, argv, size="tiny", kept=None):
+    kept = kept or {}
     ref = next((r for r in rows if r["name"] == "nocg"), None)
+    if ref is None and "nocg" in kept:
+        ref = carried_ref(kept["nocg"])
     path = os.path.join(result_dir(size), "results.csv")
     with open(path, "w", newline="") as f:
         f.write("# Wurster coater ladder (reduced geometry; see README.md). Made by: validation/wurster_coater/"
-                "run_ladder.py %s\n" % " ".join(argv))
+                "run_ladder.py %s%s\n" % (" ".join(argv), "; the rows %s as they were in the earlier results.csv "
+                                           "(their run folders are not kept)" % ", ".join(kept) if kept else ""))
         w = csv.writer(f)
         w.writerow(["name", "label", "group", "law", "t_reached_s", "mean_residence_ms", "delta_residence",
                     "paper_delta_residence", "circulation_g_s", "circulation_err_g_s", "delta_circulation",
                     "paper_delta_circulation", "fraction_never_in_zone", "entities_mean", "n_norm", "paper_n_norm",
                     "wall_s", "cpu_s", "t_norm", "dem_cpu_s", "t_dem_norm", "paper_t_dem_norm", "cfd_share", "coupling_share",
                     "zone_distance_gaps", "revision", "command"])
-        for r in rows:
+        order = [v.name for v in variants(size)]
+        for r in sorted(rows + list(kept.values()), key=lambda r: order.index(r[0] if isinstance(r, list) else r["name"])):
+            if isinstance(r, list):  # carried over
+                w.writerow(r)
+                continue
             v = r["v"]
             dem = r.get("dem", float("nan")) * r.get("cpu_s", float("nan"))
 
@@ -620,7 +649,11 @@ def main(argv=None):
         pack(a)
         return
     rows = collect(a)
-    ref = write_csv(rows, argv, a.size)
+    kept = carried(a.size, rows)
+    ref = write_csv(rows, argv, a.size, kept)
+    if kept:  # the figures need every run's series: they stay as they were
+        print("figures not redrawn: no run data here for %s" % " ".join(kept))
+        return
     plots(rows, ref, a.size)
 
 
