@@ -71,6 +71,13 @@ VARIANTS = [
         seeds=SEEDS, grule="relax", grate="0.0003", gevery="30"),
     mcg("mcg421_thr15_rate03_every30", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%, looks every 30",
         seeds=SEEDS, grule="relax", grate="0.0003", gevery="30"),
+    # the refinement zones' passes every 200 steps instead of 50: each pass that refines
+    # something forces a neighbour build (most of an MCG run's builds); an entity moves some
+    # 0.1 d_p in 200 steps here
+    mcg("mcg421_rate03_z200", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%, zone passes every 200",
+        seeds=SEEDS, grule="relax", grate="0.0003", zevery="200"),
+    mcg("mcg421_thr15_rate03_z200", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%, zone passes every 200",
+        seeds=SEEDS, grule="relax", grate="0.0003", zevery="200"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
     # flow-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the slot + S) /
