@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Parallel efficiency of the examples: each case at -np 1 and -np 2 in one invocation.
 
-  scripts/bench/scaling.py [--cases rect,rect_zstack,conical,wurster] [--tend T] [--reps N]
+  scripts/bench/scaling.py [--cases rect,rect_z200,rect_zstack,conical,wurster] [--tend T] [--reps N]
 
 Cases (all MCG, small size unless said, a shortened discharge so that a run takes minutes):
   rect         rectangular hopper MCG 4/2/1, the example's processor grid (* 1 1)
+  rect_z200    the same with the refinement zones' passes every 200 steps instead of 50 (each
+               pass that refines something forces a neighbour build: fewer builds)
   rect_zstack  the same with ranks stacked in z (LIGGGHTS' own choice for this box), without
                and with fix mcg/balance (the balancer must recover what the grid loses)
   conical      conical hopper MCG 8/4/2 (* * 1)
@@ -75,6 +77,8 @@ def wurster_case():
 
 CASES = {
     "rect": ("rectangular hopper MCG 4/2/1, grid * 1 1", liggghts_case("rectangular_hopper", [])),
+    "rect_z200": ("rectangular hopper MCG 4/2/1, grid * 1 1, zone passes every 200 steps",
+                  liggghts_case("rectangular_hopper", ["-var", "zevery", "200"])),
     "rect_zstack": ("rectangular hopper MCG 4/2/1, grid 1 1 *",
                     liggghts_case("rectangular_hopper", ["-var", "px", "1", "-var", "pz", "*"])),
     "rect_zstack_bal": ("rectangular hopper MCG 4/2/1, grid 1 1 * + fix mcg/balance",
