@@ -40,6 +40,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -273,16 +274,23 @@ def unpack(size, name):
     print("ladder: unpacked %s" % os.path.relpath(arc, ROOT))
 
 
+# the text files of a run that name absolute paths (of the checkout it ran in): archived with
+# the prefix up to the project's top-level folders cut off
+LOGS = ("log.mcgDEMFoam", "log.liggghts", "continuations.txt", "geometry.txt")
+ABS_PREFIX = re.compile(rb"(?<![\w.])/[^\s\"']*?/(?=(?:validation|build|scripts|examples|src-plugin)/)")
+
+
 def pack(a):
-    """archive each run folder of this size (see the module's doc); of a running job the latest
-    checkpoint at least a minute old"""
+    """archive each run folder of this size (--only: these; see the module's doc); of a running
+    job the latest checkpoint at least a minute old"""
     import glob
+    import io
     import re
     import tarfile
     import run_wurster as RW  # scripts/ is on the path (see the imports)
     for v in variants(a.size):
         d = os.path.join(run_root(a.size), v.name)
-        if not os.path.isdir(d):
+        if not os.path.isdir(d) or (a.only and v.name not in a.only):
             continue
         names = ["run.json", "continuations.txt", "wurster.txt", "geometry.txt", "log.mcgDEMFoam", "log.liggghts"]
         files = [n for n in names if os.path.exists(os.path.join(d, n))]
@@ -303,7 +311,14 @@ def pack(a):
         os.makedirs(os.path.dirname(arc), exist_ok=True)
         with tarfile.open(arc + ".tmp", "w:xz") as tf:
             for f in sorted(set(files)):
-                tf.add(os.path.join(d, f), arcname=os.path.join(v.name, f))
+                path = os.path.join(d, f)
+                if f in LOGS:  # the logs name this checkout's absolute paths: keep them relative
+                    data = ABS_PREFIX.sub(b"", open(path, "rb").read())
+                    info = tf.gettarinfo(path, arcname=os.path.join(v.name, f))
+                    info.size = len(data)
+                    tf.addfile(info, io.BytesIO(data))
+                else:
+                    tf.add(path, arcname=os.path.join(v.name, f))
         os.replace(arc + ".tmp", arc)
         print("pack: %s (%s): %s, %.1f MB" % (v.name, state, os.path.relpath(arc, ROOT), os.path.getsize(arc) / 1e6))
 
