@@ -62,30 +62,36 @@ void Growth::collect()
   const size_t ng = grow_.size();
   tri_.assign(ng, std::vector<TriRef>());
   hold_.resize(4 * ng);
-  slot_.assign(nlocal, -1);
-  for (size_t k = 0; k < ng; ++k) {
-    slot_[grow_[k]] = (int)k;
-    for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
-    hold_[4 * k + 3] = radius[grow_[k]];
-  }
-  // regular radii of all local and ghost atoms (they change only with a level, which
-  // re-neighbours): a look reads them for every neighbour
-  const int nall = nlocal + atom->nghost;
-  rreg_.resize(nall);
-  for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
   walls_dirty_ = true;
   max_overlap_ratio_ = 0.0;
-  // the near lists leave a quarter of the skin for motion: they hold until some atom has
-  // moved by an eighth of it, a quarter of what a neighbour build allows
-  slack_ = 0.25 * neighbor->skin;
-  select_near();
+  near_ok_ = false;
+  near_start_.assign(ng + 1, 0);
+  near_.clear();
+  if (ng > 0) {  // nothing more where nothing grows
+    slot_.assign(nlocal, -1);
+    for (size_t k = 0; k < ng; ++k) {
+      slot_[grow_[k]] = (int)k;
+      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
+      hold_[4 * k + 3] = radius[grow_[k]];
+    }
+    // regular radii of all local and ghost atoms (they change only with a level, which
+    // re-neighbours): a look reads them for every neighbour
+    const int nall = nlocal + atom->nghost;
+    rreg_.resize(nall);
+    for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
+    // the near lists leave a quarter of the skin for motion: they hold until some atom has
+    // moved by an eighth of it, a quarter of what a neighbour build allows
+    slack_ = 0.25 * neighbor->skin;
+    select_near();
+  }
   const double dt_collect = MPI_Wtime() - t0;
   t_ += dt_collect;
   t_collect_ += dt_collect;
 }
 
 /* grower i's neighbour j (local or ghost, from the pair list) is near when it may come within
-   the look's reach before some atom has moved by slack/2 (mcg::near_reach) */
+   the look's reach before some atom has moved by slack/2 (mcg::near_reach); only where some
+   entity grows */
 void Growth::select_near()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -97,7 +103,7 @@ void Growth::select_near()
   const size_t ng = grow_.size();
   near_start_.assign(ng + 1, 0);
   near_.clear();
-  if (ng > 0) {
+  {
     auto is_near = [&](int i, int j) {
       const double r = radius[i], r_reg = rreg_[i], r_reg_j = rreg_[j];
       const bool growing_j = radius[j] < r_reg_j * SHRUNK;
@@ -191,7 +197,7 @@ bool Growth::step(bool *reneighbor)
   const double t0 = MPI_Wtime();
   int skin_used = 0;
   if (walls_dirty_) collect_wall_neighbours();
-  if (!near_valid()) select_near();
+  if (!grow_.empty() && !near_valid()) select_near();
   double **const x = atom->x;
   double **const omega = atom->omega;
   double *const radius = atom->radius;
