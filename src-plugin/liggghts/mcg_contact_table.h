@@ -127,6 +127,14 @@ class ContactTable : protected Pointers {
     return tab_[((a * nlev_ + b) * nt1_ + itype) * nt1_ + jtype].kn;
   }
 
+  /* the same after refresh(), for levels a, b of entities present (no version check: for
+     loops over many contacts) */
+  inline double kn_current(int itype, int jtype, int a, int b) const
+  {
+    if (!fix_) a = b = 0;
+    return tab_[((a * nlev_ + b) * nt1_ + itype) * nt1_ + jtype].kn;
+  }
+
  private:
   FixPropertyGlobal *property(PropertyRegistry &registry, const char *name, int nt)
   {

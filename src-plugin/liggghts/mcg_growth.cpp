@@ -69,10 +69,21 @@ void Growth::collect()
   near_.clear();
   if (ng > 0) {  // nothing more where nothing grows
     slot_.assign(nlocal, -1);
+    // per grower, what its looks read until the next build: its own contact's stiffness and
+    // (relax) its growth per step in contact, from the relaxation time of a same-level
+    // partner of its mass (levels, masses and the time step change only with a build)
+    kii_.resize(ng);
+    rate1_.resize(ng);
+    const int *const type = atom->type;
+    const int *const level = factor_->level();
     for (size_t k = 0; k < ng; ++k) {
-      slot_[grow_[k]] = (int)k;
-      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[grow_[k]][d];
-      hold_[4 * k + 3] = radius[grow_[k]];
+      const int i = grow_[k];
+      slot_[i] = (int)k;
+      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[i][d];
+      hold_[4 * k + 3] = radius[i];
+      kii_[k] = kn(type[i], type[i], level[i], level[i]);
+      const double tc = kii_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / kii_[k]) : 0.0;
+      rate1_[k] = mcg::relax_rate(s_.rate, factor_->regular_radius(i), update->dt, tc);
     }
     // regular radii of all local and ghost atoms (they change only with a level, which
     // re-neighbours): a look reads them for every neighbour
@@ -95,11 +106,9 @@ void Growth::collect()
 void Growth::select_near()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  double **const x = atom->x;
+  const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
   const double *const radius = atom->radius;
-  xnear_.resize(3 * (size_t)nall);
-  for (int j = 0; j < nall; ++j)
-    for (int d = 0; d < 3; ++d) xnear_[3 * j + d] = x[j][d];
+  xnear_.assign(xs, xs + 3 * (size_t)nall);
   const size_t ng = grow_.size();
   near_start_.assign(ng + 1, 0);
   near_.clear();
@@ -108,7 +117,8 @@ void Growth::select_near()
       const double r = radius[i], r_reg = rreg_[i], r_reg_j = rreg_[j];
       const bool growing_j = radius[j] < r_reg_j * SHRUNK;
       const double reach = mcg::near_reach(r, r_reg, radius[j], r_reg_j, growing_j, slack_);
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double *const xi = xs + 3 * i, *const xj = xs + 3 * j;
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       return dx * dx + dy * dy + dz * dz < reach * reach;
     };
     // the pair's half list (newton off): each local pair once, local-ghost pairs on both
@@ -144,10 +154,12 @@ bool Growth::near_valid() const
   if (!near_ok_) return false;
   const int nall = atom->nlocal + atom->nghost;
   if (xnear_.size() != 3 * (size_t)nall) return false;
-  double **const x = atom->x;
+  const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
+  const double *const x0 = xnear_.data();
   const double lim = 0.25 * slack_ * slack_ * (1.0 - 1e-9);
   for (int j = 0; j < nall; ++j) {
-    const double dx = x[j][0] - xnear_[3 * j], dy = x[j][1] - xnear_[3 * j + 1], dz = x[j][2] - xnear_[3 * j + 2];
+    const double *const a = xs + 3 * j, *const b = x0 + 3 * j;
+    const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
     if (dx * dx + dy * dy + dz * dz >= lim) return false;
   }
   return true;
@@ -201,81 +213,73 @@ bool Growth::step(bool *reneighbor)
   double **const x = atom->x;
   double **const omega = atom->omega;
   double *const radius = atom->radius;
-  const double *const rmass = atom->rmass;
   const int *const type = atom->type;
   const int *const level = factor_->level();
   const double half_skin = 0.5 * neighbor->skin;
-  const double dt = update->dt;
   const bool relax = s_.rule == mcg::GrowthRule::Relax;
+  ContactTable *const table = factor_->pair_table();
+  if (table) table->refresh();
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
   double ratio = 0.0, work = 0.0;
-  std::vector<double> dist, hw;  // neighbour distances; wall distances within reach (work tally)
+  // the atoms' coordinates are one contiguous array (LAMMPS' 2-d arrays): xs + 3 j is x[j]
+  // without the load of the row pointer
+  const double *const xs = x ? x[0] : nullptr;
   for (size_t k = 0; k < grow_.size(); ++k) {
     const int i = grow_[k];
-    const double r = radius[i], r_reg = factor_->regular_radius(i);
+    const double r = radius[i], r_reg = rreg_[i];
     if (r >= r_reg) continue;
-    const double kii = kn(type[i], type[i], level[i], level[i]);
-    double rate_step = -1.0;
-    if (relax) {
-      // the relaxation time of the grower's own contact: a same-level partner of its mass
-      const double tc = kii > 0.0 ? M_PI * std::sqrt(0.5 * rmass[i] / kii) : 0.0;
-      rate_step = since * mcg::relax_rate(s_.rate, r_reg, dt, tc);
-    }
+    const double kii = kii_[k];
+    const double rate_step = relax ? since * rate1_[k] : -1.0;
     mcg::GrowthLimit g(r, r_reg, free_only ? 0.0 : s_.threshold, free_only ? 0.0 : rate_step);
     const int *const nb = near_.data() + near_start_[k];
     const int nnb = near_start_[k + 1] - near_start_[k];
-    dist.resize(nnb);
+    const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
+    reach_.clear();  // the neighbours within the look's reach, in list order, with their distances
     for (int q = 0; q < nnb; ++q) {
       const int j = nb[q];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double *const xj = xs + 3 * j;
+      const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
       const double d2 = dx * dx + dy * dy + dz * dz;
       // a neighbour that i cannot touch even at its regular radius (a growing one: sharing
-      // the gap) changes nothing: skip it without the square root. The skin of the neighbour
-      // list is set by the largest grains, so many neighbours of a fine grower are such; the
-      // larger of the two reaches is tested first, without looking up j's regular radius.
-      const double reach_any = mcg::look_reach(r, r_reg, radius[j], true);
-      if (d2 >= reach_any * reach_any) {
-        dist[q] = HUGE_VAL;
-        continue;
-      }
-      const bool growing_j = radius[j] < rreg_[j] * SHRUNK;
-      const double reach = growing_j ? reach_any : mcg::look_reach(r, r_reg, radius[j], false);
-      if (d2 >= reach * reach) {
-        dist[q] = HUGE_VAL;
-        continue;
-      }
-      dist[q] = std::sqrt(d2);
-      g.neighbour(dist[q], radius[j], growing_j);
+      // the gap) changes nothing: skip it without the square root. The larger of the two
+      // reaches is tested first, without looking up j's regular radius.
+      const double rj = radius[j];
+      const double reach_any = mcg::look_reach(r, r_reg, rj, true);
+      if (d2 >= reach_any * reach_any) continue;
+      const bool growing_j = rj < rreg_[j] * SHRUNK;
+      const double reach = growing_j ? reach_any : mcg::look_reach(r, r_reg, rj, false);
+      if (d2 >= reach * reach) continue;
+      const double dist = std::sqrt(d2);
+      reach_.push_back(Reach{j, dist});
+      g.neighbour(dist, rj, growing_j);
     }
     double delta[3];
-    hw.clear();
+    hw_.clear();
     for (PrimitiveWall *pw : primitive_walls_) {
       const double h = pw->resolveContact(x[i], r, delta) + r;
       g.wall(h);
-      if (h < r_reg) hw.push_back(h);
+      if (h < r_reg) hw_.push_back(h);
     }
     for (const TriRef &t : tri_[k]) {
       int barysign;
       const double h = t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r;
       g.wall(h);
-      if (h < r_reg) hw.push_back(h);
+      if (h < r_reg) hw_.push_back(h);
     }
     // the neighbour lists stay valid while displacement + growth since the build <= skin/2
     const double *h = &hold_[4 * k];
-    const double disp = std::sqrt((x[i][0] - h[0]) * (x[i][0] - h[0]) + (x[i][1] - h[1]) * (x[i][1] - h[1]) +
-                                  (x[i][2] - h[2]) * (x[i][2] - h[2]));
+    const double disp = std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
     const double budget = h[3] + half_skin - disp - r;
     g.cap(budget);
     if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
     if (r_new > r) {
       // work done on the contacts (a growing neighbour counts its own increment)
-      for (int q = 0; q < nnb; ++q) {
-        const int j = nb[q];
-        if (r_new + radius[j] > dist[q])
-          work += mcg::growth_work(kn(type[i], type[j], level[i], level[j]), r, r_new, radius[j], dist[q]);
-      }
-      for (double hh : hw) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
+      for (const Reach &n : reach_)
+        if (r_new + radius[n.j] > n.dist)
+          work += mcg::growth_work(table ? table->kn_current(type[i], type[n.j], level[i], level[n.j]) : 0.0, r, r_new,
+                                   radius[n.j], n.dist);
+      for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
       if (s_.keep_spin) {
         const double s = mcg::spin_scale(r, r_new);

@@ -76,6 +76,7 @@ class Growth : protected Pointers {
   std::vector<int> grow_;                   // local shrunk atoms
   std::vector<int> slot_;                   // per local atom: its index in grow_, or -1
   std::vector<double> rreg_;                // per local and ghost atom: its regular radius
+  std::vector<double> kii_, rate1_;         // per grower: kn of its own contact; relax growth per step
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
   // near_start_[k + 1])
   std::vector<int> near_start_, near_;
@@ -83,6 +84,9 @@ class Growth : protected Pointers {
   double slack_;                            // distance the near lists leave for motion (0: off)
   bool near_ok_;                            // near_ was taken (false until the first collect)
   std::vector<double> hold_;                // x, y, z, r at the last neighbour build
+  struct Reach { int j; double dist; };
+  std::vector<Reach> reach_;                // a look's neighbours within its reach (scratch)
+  std::vector<double> hw_;                  // a look's wall distances within reach (scratch)
   struct TriRef { FixMeshSurface *mesh; int tri; };
   std::vector<std::vector<TriRef> > tri_;
   std::vector<PrimitiveWall *> primitive_walls_;
