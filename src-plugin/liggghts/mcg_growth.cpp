@@ -123,7 +123,8 @@ void Growth::select_near()
     };
     // the pair's half list (newton off): each local pair once, local-ghost pairs on both
     // ranks. The near pairs in list order, then sorted by grower (stable).
-    std::vector<std::pair<int, int> > pairs;  // (grower slot, neighbour)
+    std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
+    pairs.clear();
     NeighList *list = force->pair->list;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
@@ -141,8 +142,8 @@ void Growth::select_near()
     for (const auto &pr : pairs) ++near_start_[pr.first + 1];
     for (size_t k = 0; k < ng; ++k) near_start_[k + 1] += near_start_[k];
     near_.resize(pairs.size());
-    std::vector<int> fill(near_start_.begin(), near_start_.end() - 1);
-    for (const auto &pr : pairs) near_[fill[pr.first]++] = pr.second;
+    fill_.assign(near_start_.begin(), near_start_.end() - 1);
+    for (const auto &pr : pairs) near_[fill_[pr.first]++] = pr.second;
   }
   near_ok_ = true;
 }
@@ -169,9 +170,9 @@ bool Growth::near_valid() const
 void Growth::collect_wall_neighbours()
 {
   walls_dirty_ = false;
+  if (grow_.empty()) return;  // slot_ is taken only where something grows
   const int nlocal = atom->nlocal;
-  std::vector<int> slot(nlocal, -1);
-  for (size_t k = 0; k < grow_.size(); ++k) slot[grow_[k]] = (int)k;
+  const std::vector<int> &slot = slot_;
   for (int f = 0; f < modify->nfix; ++f) {
     if (strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
     FixWallGran *w = static_cast<FixWallGran *>(modify->fix[f]);

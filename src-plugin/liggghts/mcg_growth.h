@@ -17,6 +17,7 @@
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
+#include <utility>
 #include <vector>
 
 #include "lmptype.h"
@@ -80,6 +81,8 @@ class Growth : protected Pointers {
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
   // near_start_[k + 1])
   std::vector<int> near_start_, near_;
+  std::vector<std::pair<int, int> > pairs_;  // select_near's scratch: (grower slot, neighbour)
+  std::vector<int> fill_;                   // select_near's scratch
   std::vector<double> xnear_;               // x of every local and ghost atom when near_ was taken
   double slack_;                            // distance the near lists leave for motion (0: off)
   bool near_ok_;                            // near_ was taken (false until the first collect)
