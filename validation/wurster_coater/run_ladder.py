@@ -124,6 +124,12 @@ def variants(size):
     # one coarse grain outside it (the outer annulus, 39 % of the bed, coarse)
     vs.append(V("mcg2-1-near", "MCG 2/1 near (r 0.016)", "mcg", 2, 0, 1, sets=["refr=0.016", "cmargin=1"],
                 group="placement", zone=(0.016, 0.045)))
+    # the earlier transitions (touching pattern, the paper's threshold rule, omega kept) with
+    # the current code: beside mcg4-2-1-relax, it tells the transitions' effect on MCG 4/2/1
+    # from that of everything else that changed since the earlier mcg4-2-1 ran
+    vs.append(V("mcg4-2-1-old", "MCG 4/2/1, earlier transitions, current code", "mcg", 4, 2, 1,
+                sets=["grule=threshold", "gspin=omega", "pattern=touching", "lost=warn"], group="transitions",
+                paper_res=0.09, paper_circ=0.072))
     return vs
 
 
