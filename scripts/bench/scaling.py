@@ -16,8 +16,14 @@ Prints, per case, the wall time of the whole run (set-up, filling, settling and 
 as a user waits for it) at 1 and 2 ranks, the speed-up and the efficiency speed-up / 2; for
 the LIGGGHTS cases also the loop time of the discharge alone. Repetitions are interleaved
 (1, 2, 1, 2, ...) and the medians compared. The machine is named in the first line.
+
+--ceiling also runs two copies of the 1-rank run at the same time (nothing shared between
+them): their wall time against the lone run's is what the machine itself gives two processes
+(shared memory bandwidth and caches, the host's scheduling), and 2 x lone / together the
+speed-up no code could beat here. The last column is the efficiency against that ceiling.
 """
 import argparse
+import concurrent.futures
 import os
 import re
 import shutil
@@ -93,26 +99,41 @@ def main():
     ap.add_argument("--cases", default="rect,rect_zstack,rect_zstack_bal,conical,wurster")
     ap.add_argument("--tend", type=float, default=0.1, help="discharge (hoppers) / fluid time (Wurster) [s]")
     ap.add_argument("--reps", type=int, default=1)
+    ap.add_argument("--ceiling", action="store_true",
+                    help="also run two 1-rank copies at once: the machine's own ceiling for 2 processes")
     a = ap.parse_args()
     names = a.cases.split(",")
     for n in names:
         if n not in CASES:
             ap.error("unknown case '%s' (known: %s)" % (n, ", ".join(CASES)))
     print("machine: %s" % machine(), flush=True)
-    print("%-58s %9s %9s %8s %6s %12s %12s %5s" % ("case", "wall np1", "wall np2", "speedup", "eff",
-                                                  "loop np1 [s]", "loop np2 [s]", "bal"), flush=True)
+    head = "%-58s %9s %9s %8s %6s %12s %12s %5s" % ("case", "wall np1", "wall np2", "speedup", "eff",
+                                                    "loop np1 [s]", "loop np2 [s]", "bal")
+    if a.ceiling:
+        head += " %10s %8s %9s" % ("wall 2x1", "ceiling", "eff/ceil")
+    print(head, flush=True)
     for n in names:
         label, run = CASES[n]
         res = {1: [], 2: []}
+        pair = []
         for _ in range(a.reps):
             for np_ in (1, 2):
                 res[np_].append(run(np_, a.tend))
+            if a.ceiling:
+                with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
+                    both = list(ex.map(lambda _: run(1, a.tend), range(2)))
+                pair.append(max(b[0] for b in both))
         w1 = statistics.median(r[0] for r in res[1])
         w2 = statistics.median(r[0] for r in res[2])
         l1 = statistics.median(r[1] for r in res[1])
         l2 = statistics.median(r[1] for r in res[2])
-        print("%-58s %9.1f %9.1f %8.2f %5.0f%% %12.1f %12.1f %5d" % (label, w1, w2, w1 / w2, 50 * w1 / w2, l1, l2,
-                                                                   res[2][-1][2]), flush=True)
+        line = "%-58s %9.1f %9.1f %8.2f %5.0f%% %12.1f %12.1f %5d" % (label, w1, w2, w1 / w2, 50 * w1 / w2, l1, l2,
+                                                                     res[2][-1][2])
+        if a.ceiling:
+            wp = statistics.median(pair)
+            ceil = 2.0 * w1 / wp
+            line += " %10.1f %8.2f %8.0f%%" % (wp, ceil, 100.0 * (w1 / w2) / ceil)
+        print(line, flush=True)
 
 
 if __name__ == "__main__":
