@@ -130,6 +130,16 @@ def variants(size):
     vs.append(V("mcg4-2-1-old", "MCG 4/2/1, earlier transitions, current code", "mcg", 4, 2, 1,
                 sets=["grule=threshold", "gspin=omega", "pattern=touching", "lost=warn"], group="transitions",
                 paper_res=0.09, paper_circ=0.072))
+    # one earlier transition at a time, the rest current (as the hopper's ablation)
+    for tag, label, sets in (("pattern", "touching pattern only", ["pattern=touching", "lost=warn"]),
+                             ("rule", "threshold rule only", ["grule=threshold", "lost=warn"]),
+                             ("spin", "omega kept only", ["gspin=omega"])):
+        vs.append(V("mcg4-2-1-abl-" + tag, "MCG 4/2/1, " + label, "mcg", 4, 2, 1, sets=sets, group="transitions",
+                    paper_res=0.09, paper_circ=0.072))
+    # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
+    # refine_below 15, coarsen_above 40), on the ladder 2/1
+    vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
+                paper_res=0.054, paper_circ=0.03))
     return vs
 
 
