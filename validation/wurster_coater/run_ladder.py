@@ -136,6 +136,11 @@ def variants(size):
                              ("spin", "omega kept only", ["gspin=omega"])):
         vs.append(V("mcg4-2-1-abl-" + tag, "MCG 4/2/1, " + label, "mcg", 4, 2, 1, sets=sets, group="transitions",
                     paper_res=0.09, paper_circ=0.072))
+    # the relax rule at faster growth rates (the example's is 0.1 % of the diameter per collision time)
+    # (names as the hopper's: rate3 = 0.3 %, rate10 = 1 %)
+    for tag, g in (("rate3", "0.003"), ("rate10", "0.01")):
+        vs.append(V("mcg4-2-1-" + tag, "MCG 4/2/1, relax at rate %g %%" % (100 * float(g)),
+                    "mcg", 4, 2, 1, sets=["grate=" + g], group="transitions", paper_res=0.09, paper_circ=0.072))
     # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
     # refine_below 15, coarsen_above 40), on the ladder 2/1
     vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
