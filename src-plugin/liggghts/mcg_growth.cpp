@@ -69,6 +69,11 @@ void Growth::collect()
   near_.clear();
   if (ng > 0) {  // nothing more where nothing grows
     slot_.assign(nlocal, -1);
+    // regular radii of all local and ghost atoms (they change only with a level, which
+    // re-neighbours): a look reads them for every neighbour
+    const int nall = nlocal + atom->nghost;
+    rreg_.resize(nall);
+    for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
     // per grower, what its looks read until the next build: its own contact's stiffness and
     // (relax) its growth per step in contact, from the relaxation time of a same-level
     // partner of its mass (levels, masses and the time step change only with a build)
@@ -83,13 +88,8 @@ void Growth::collect()
       hold_[4 * k + 3] = radius[i];
       kii_[k] = kn(type[i], type[i], level[i], level[i]);
       const double tc = kii_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / kii_[k]) : 0.0;
-      rate1_[k] = mcg::relax_rate(s_.rate, factor_->regular_radius(i), update->dt, tc);
+      rate1_[k] = mcg::relax_rate(s_.rate, rreg_[i], update->dt, tc);
     }
-    // regular radii of all local and ghost atoms (they change only with a level, which
-    // re-neighbours): a look reads them for every neighbour
-    const int nall = nlocal + atom->nghost;
-    rreg_.resize(nall);
-    for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
     // the near lists leave a quarter of the skin for motion: they hold until some atom has
     // moved by an eighth of it, a quarter of what a neighbour build allows
     slack_ = 0.25 * neighbor->skin;
