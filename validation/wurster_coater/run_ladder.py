@@ -106,6 +106,10 @@ def core_variants(zone, zone_all):
                 paper_res=0.054, paper_circ=0.03, zone=zone))
     vs.append(V("mcg4-2-1-relax", "MCG 4/2/1, current transitions", "mcg", 4, 2, 1, group="transitions",
                 paper_res=0.09, paper_circ=0.072, zone=zo))
+    # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
+    # refine_below 15, coarsen_above 40), on the ladder 2/1, beside the hand-placed MCG 2/1
+    vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
+                paper_res=0.054, paper_circ=0.03))
     for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
         vs.append(V("mcg4-2-" + law, "MCG 4/2 " + law, "mcg", 4, 0, 2, law=law, group="laws", paper_circ=pc, zone=zo))
     return vs
