@@ -145,6 +145,18 @@ def variants(size):
     for tag, g in (("rate3", "0.003"), ("rate10", "0.01")):
         vs.append(V("mcg4-2-1-" + tag, "MCG 4/2/1, relax at rate %g %%" % (100 * float(g)),
                     "mcg", 4, 2, 1, sets=["grate=" + g], group="transitions", paper_res=0.09, paper_circ=0.072))
+    # which part of MCG 4/2/1's bed costs its circulation against MCG 2/1. Here MCG 4/2/1 pours
+    # at l = 2 and its cylinder (r 0.018) leaves an l = 2 ring at the wall that MCG 2/1 (poured
+    # at l = 1) has at l = 1; the small vessel's layout (the cylinder the whole vessel) has no
+    # ring. wide: the cylinder the whole vessel (the small layout: the l = 2 band above 0.6 of
+    # the cylinder's height and l = 4 above the bed remain); wide-allfine: the same with the
+    # cylinder at l = 1 to its top (only the coarsening to l = 4 above the bed remains)
+    R, hz = GEOMETRY["tiny"]["R"], GEOMETRY["tiny"]["refine"][1]
+    vs.append(V("mcg4-2-1-wide", "MCG 4/2/1, cylinder the whole vessel", "mcg", 4, 2, 1,
+                sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz)))
+    vs.append(V("mcg4-2-1-wide-allfine", "MCG 4/2/1, cylinder the whole vessel, l = 1 to its top", "mcg", 4, 2, 1,
+                sets=["refr=%g" % R, "zr2=%g" % hz], group="transitions", paper_res=0.09, paper_circ=0.072,
+                zone=(R, hz)))
     # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
     # refine_below 15, coarsen_above 40), on the ladder 2/1
     vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
