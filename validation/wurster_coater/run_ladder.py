@@ -150,12 +150,12 @@ def variants(size):
     # at l = 1) has at l = 1; the small vessel's layout (the cylinder the whole vessel) has no
     # ring. wide: the cylinder the whole vessel (the small layout: the l = 2 band above 0.6 of
     # the cylinder's height and l = 4 above the bed remain); wide-allfine: the same with the
-    # cylinder at l = 1 to its top (only the coarsening to l = 4 above the bed remains)
+    # cylinder at l = 1 to 1 mm below its top (only the coarsening to l = 4 above the bed remains)
     R, hz = GEOMETRY["tiny"]["R"], GEOMETRY["tiny"]["refine"][1]
     vs.append(V("mcg4-2-1-wide", "MCG 4/2/1, cylinder the whole vessel", "mcg", 4, 2, 1,
                 sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz)))
     vs.append(V("mcg4-2-1-wide-allfine", "MCG 4/2/1, cylinder the whole vessel, l = 1 to its top", "mcg", 4, 2, 1,
-                sets=["refr=%g" % R, "zr2=%g" % hz], group="transitions", paper_res=0.09, paper_circ=0.072,
+                sets=["refr=%g" % R, "zr2=%g" % (hz - 0.001)], group="transitions", paper_res=0.09, paper_circ=0.072,
                 zone=(R, hz)))
     # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
     # refine_below 15, coarsen_above 40), on the ladder 2/1
