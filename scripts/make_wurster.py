@@ -15,7 +15,9 @@ DIR receives
   meshes/tube.stl meshes/nozzle.stl meshes/count.stl   DEM walls (vessel side, plate and lid
                                                         are primitive walls) and the disk in
                                                         the tube through which the circulating
-                                                        mass flow is counted
+                                                        mass flow is counted; the tube's
+                                                        segments follow the finest grain
+                                                        (--min-grain, tube_segments below)
   meshes/gap.stl        the gap under the tube (a band at the tube wall's mid radius from the
                         plate to the tube's bottom): the constriction of fix mcg/adapt
   constant/polyMesh/*   a Cartesian mesh of cubes (cell size --cell) that keeps the cells that
@@ -75,6 +77,10 @@ def check(a):
         fail("vessel diameter %g and height %g must be > 0" % (a.vessel_diameter, a.vessel_height))
     if not 0 < a.tube_inner < a.tube_outer < a.vessel_diameter:
         fail("need 0 < tube inner %g < tube outer %g < vessel diameter %g" % (a.tube_inner, a.tube_outer, a.vessel_diameter))
+    if not 0 < a.min_grain <= a.max_grain:
+        fail("need 0 < --min-grain %g <= --max-grain %g" % (a.min_grain, a.max_grain))
+    if a.tube_segments != 0 and a.tube_segments < 8:
+        fail("--tube-segments %d: at least 8 (or 0: from --min-grain)" % a.tube_segments)
     if a.gap < a.max_grain:
         fail("tube gap %g m is smaller than the largest grain %g m: nothing passes under the tube" % (a.gap, a.max_grain))
     if R - ro < a.max_grain:
@@ -229,6 +235,21 @@ class Mesh:
         return {name: n for name, _, n in starts}
 
 
+FINE_SEGMENTS = 48  # the tube's segments for 2 mm grains (the primary size of the example)
+
+
+def tube_segments(dmin):
+    """segments of the tube's DEM mesh for a run whose finest grain has the diameter dmin.
+    The mesh walls' contact loop (LIGGGHTS' FixWallGran::post_force_mesh) costs per grain and
+    triangle within reach, so a coarse run pays for the triangles a fine one needs (in the
+    small vessel 77 % of CG 6's DEM step). A polygon of n sides deviates from the circle by
+    r (1 - cos(pi / n)) ~ r pi^2 / (2 n^2): n ~ 1 / sqrt(dmin) keeps that deviation the same
+    fraction of the finest grain as 48 sides give 2 mm grains. Rounded up to a multiple of 8,
+    at least 16; 48 for 2 mm (the reference runs' mesh, unchanged)."""
+    n = FINE_SEGMENTS * math.sqrt(0.002 / dmin)
+    return max(16, 8 * int(math.ceil(n / 8 - 1e-9)))
+
+
 def ramp(v, t):
     return "table ((0 (0 0 0)) (%g (0 0 %g)) (1000 (0 0 %g)))" % (t, v, v)
 
@@ -255,6 +276,10 @@ def main(argv=None):
     p.add_argument("--count-height", type=float, default=0.06, help="counting disk height above the tube entrance")
     p.add_argument("--fill", type=float, default=0.05, help="settled bed height (for the particle count estimate)")
     p.add_argument("--max-grain", type=float, default=0.002, help="largest grain diameter the case will hold")
+    p.add_argument("--min-grain", type=float, default=0.002,
+                   help="finest grain diameter the case will hold (sets the tube mesh's segments)")
+    p.add_argument("--tube-segments", type=int, default=0,
+                   help="segments of the tube's DEM mesh (0: from --min-grain, see tube_segments)")
     p.add_argument("--cell", type=float, default=0.004, help="CFD cell size (snapped so a cell sits on the axis)")
     a = p.parse_args(argv)
     zones = check(a)
@@ -353,14 +378,14 @@ def main(argv=None):
     # DEM walls
     md = os.path.join(a.out, "meshes")
     os.makedirs(md, exist_ok=True)
-    nseg = 48
+    nseg = a.tube_segments or tube_segments(a.min_grain)
     tube = band(ri, zb, ri, zt, nseg) + band(ro, zb, ro, zt, nseg) + disk(ri, ro, zb, nseg, up=False) + disk(ri, ro, zt, nseg)
     write_stl(os.path.join(md, "tube.stl"), tube, "tube")
     rn = 0.5 * a.nozzle_diameter
     write_stl(os.path.join(md, "nozzle.stl"), band(rn, 0.0, rn, zn, 16) + disk(0.0, rn, zn, 16), "nozzle")
     zc = zb + a.count_height
-    write_stl(os.path.join(md, "count.stl"), disk(0.0, ri, zc, nseg), "count")
-    write_stl(os.path.join(md, "gap.stl"), band(0.5 * (ri + ro), 0.0, 0.5 * (ri + ro), zb, nseg), "gap")
+    write_stl(os.path.join(md, "count.stl"), disk(0.0, ri, zc, FINE_SEGMENTS), "count")
+    write_stl(os.path.join(md, "gap.stl"), band(0.5 * (ri + ro), 0.0, 0.5 * (ri + ro), zb, FINE_SEGMENTS), "gap")
 
     # LIGGGHTS variables
     rz = min(0.5 * a.refine_zone[0], R)
@@ -389,6 +414,7 @@ def main(argv=None):
         f.write("snapped: cell %.6g m (%d x %d x %d), vessel height %.6g m, nozzle tip z %.6g m, nozzle column "
                 "%.4g m square (equivalent radius %.4g m)\n" % (h, n, n, nz, H, zn, h, rn_eq))
         f.write("cells %d; faces per patch %s\n" % (len(m.cells), counts))
+        f.write("tube mesh: %d segments\n" % nseg)
         f.write("particles of %g m in a settled bed (packing 0.6) of height %g m: about %d\n"
                 % (a.max_grain, a.fill, nparticles))
     print("make_wurster: %d cells (cell %.4g m), about %d particles of %g m in the bed; written to %s"

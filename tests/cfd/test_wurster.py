@@ -2,6 +2,7 @@
 writes a closed, consistent mesh; a short MCG run (scripts/run_wurster.py) keeps every primary,
 refines and coarsens in its zones, counts spray-zone residence per primary and reports its
 time shares."""
+import math
 import os
 import re
 import shutil
@@ -39,11 +40,38 @@ class Generator(unittest.TestCase):
                 (["--plate-zones", "0.015:11,0.012:0.9,0.04:0.45"], "increasing outer radii"),
                 (["--plate-zones", "0.015:11,0.04"], "is not RADIUS:VELOCITY"),
                 (["--tube-inner", "0.036"], "tube inner 0.036 < tube outer 0.034"),
-                (["--tube-length", "0.3"], "must end inside the vessel height")):
+                (["--tube-length", "0.3"], "must end inside the vessel height"),
+                (["--min-grain", "0.004"], "need 0 < --min-grain 0.004 <= --max-grain 0.002"),
+                (["--tube-segments", "4"], "--tube-segments 4: at least 8")):
             out, rc, text = generate(*args)
             self.assertNotEqual(rc, 0, args)
             self.assertIn(msg, text, args)
             shutil.rmtree(out)
+
+    def test_tube_mesh_resolves_the_finest_grain_as_the_fine_mesh_does(self):
+        # the tube's polygon deviates from the circle by ro (1 - cos(pi / n)): for coarser runs
+        # fewer segments, but never a larger deviation relative to the finest grain than the
+        # 2 mm mesh's (48 segments, the reference runs' mesh)
+        ro = 0.017
+        rel, tris = {}, {}
+        for d in (0.002, 0.003, 0.004, 0.006, 0.008, 0.01):
+            out, rc, text = generate("--max-grain", "0.01", "--min-grain", "%g" % d, "--tube-outer", "%g" % (2 * ro))
+            self.assertEqual(rc, 0, text)
+            stl = open(os.path.join(out, "meshes", "tube.stl")).read()
+            verts = [tuple(float(x) for x in l.split()[1:]) for l in stl.splitlines() if l.strip().startswith("vertex")]
+            outer = {round(math.degrees(math.atan2(y, x)), 6) for x, y, z in verts if abs(math.hypot(x, y) - ro) < 1e-9}
+            n = len(outer)
+            rel[d] = ro * (1 - math.cos(math.pi / n)) / d
+            tris[d] = stl.count("endfacet")
+            self.assertIn("tube mesh: %d segments" % n, open(os.path.join(out, "geometry.txt")).read())
+            if d == 0.002:
+                self.assertEqual(n, 48)
+            shutil.rmtree(out)
+        for d in rel:
+            self.assertLessEqual(rel[d], rel[0.002] * (1 + 1e-9), d)
+        ds = sorted(tris)
+        self.assertTrue(all(tris[a] >= tris[b] for a, b in zip(ds, ds[1:])), tris)
+        self.assertLess(tris[0.008], 0.6 * tris[0.002], tris)
 
     def test_mesh_is_closed_and_patches_complete(self):
         # the ladder's case as scripts/run_wurster.py writes it (generator + solver dictionaries)
