@@ -74,12 +74,13 @@ def result_dir(size):
 
 class V:
     def __init__(self, name, label, mode, l=1, lmid=0, lmin=1, law="sds", sets=(), group="main",
-                 paper_res=None, paper_circ=None, paper_tdem=None, paper_n=None, zone=None, config=""):
+                 paper_res=None, paper_circ=None, paper_tdem=None, paper_n=None, zone=None, config="", gen=()):
         self.name, self.label, self.mode, self.l, self.lmid, self.lmin, self.law = name, label, mode, l, lmid, lmin, law
         self.sets, self.group = list(sets), group
         self.paper_res, self.paper_circ, self.paper_tdem, self.paper_n = paper_res, paper_circ, paper_tdem, paper_n
         self.zone = zone  # (refinement radius, height) for the placement study
         self.config = config  # its configuration's tag in the figures (the paper's a-f)
+        self.gen = list(gen)  # extra make_wurster.py arguments (after the size's)
 
 
 def core_variants(zone, zone_all):
@@ -107,7 +108,7 @@ def core_variants(zone, zone_all):
     vs.append(V("mcg4-2-1-relax", "MCG 4/2/1, current transitions", "mcg", 4, 2, 1, group="transitions",
                 paper_res=0.09, paper_circ=0.072, zone=zo))
     # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
-    # refine_below 15, coarsen_above 40), on the ladder 2/1, beside the hand-placed MCG 2/1
+    # refine_below 15, coarsen_above 40), on the ladder 2/1, beside the hand-placed MCG 2/1 (both sizes)
     vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
                 paper_res=0.054, paper_circ=0.03))
     for law, pc in (("sds-fric", 0.132), ("l3", 0.138), ("l2", 0.099)):
@@ -157,10 +158,12 @@ def variants(size):
     vs.append(V("mcg4-2-1-wide-allfine", "MCG 4/2/1, cylinder the whole vessel, l = 1 to its top", "mcg", 4, 2, 1,
                 sets=["refr=%g" % R, "zr2=%g" % (hz - 0.001)], group="transitions", paper_res=0.09, paper_circ=0.072,
                 zone=(R, hz)))
-    # no zones: fix mcg/adapt by the resolution number from the gap under the tube (defaults
-    # refine_below 15, coarsen_above 40), on the ladder 2/1
-    vs.append(V("mcg2-1-adapt", "MCG 2/1 adaptive (N < 15)", "mcg", 2, 0, 1, sets=["adapt=1"], group="adaptive",
-                paper_res=0.054, paper_circ=0.03))
+    # wide-count: wide with the counting disk 4 mm above the coarsening height (0.065 m), where
+    # the small vessel's disk lies (0.07 m against 0.066 m); here it lies 11 mm below (0.05 m).
+    # The same run otherwise: what the count plane's place does to the measured circulation
+    vs.append(V("mcg4-2-1-wide-count", "MCG 4/2/1, cylinder the whole vessel, counted in the coarsening", "mcg",
+                4, 2, 1, sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz),
+                gen=["--count-height", "0.055"]))
     return vs
 
 
@@ -209,6 +212,8 @@ def variant_command(v, a, out):
            "--tw0", str(a.tw0), "--tw1", str(a.tw1), "--out", out]
     for s in v.sets:
         cmd += ["--set", s]
+    if v.gen:
+        cmd += ["--"] + v.gen
     return cmd
 
 
