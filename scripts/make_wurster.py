@@ -112,8 +112,9 @@ def check(a):
     dz, hz = a.refine_zone
     if not (0 < dz <= a.vessel_diameter and 0 < hz <= a.vessel_height):
         fail("refinement zone %g x %g (diameter x height) lies outside the vessel %g x %g" % (dz, hz, a.vessel_diameter, a.vessel_height))
-    if not 0 < a.count_height < top - a.gap or a.count_height + a.gap <= a.nozzle_height:
-        fail("counting plane at %g above the tube entrance must lie inside the tube, above the nozzle" % a.count_height)
+    for hc in (a.count_height, a.count_height2 or a.count_height):
+        if not 0 < hc < top - a.gap or hc + a.gap <= a.nozzle_height:
+            fail("counting plane at %g above the tube entrance must lie inside the tube, above the nozzle" % hc)
     if a.fill <= 0 or a.fill >= a.vessel_height:
         fail("fill height %g must lie in (0, vessel height %g)" % (a.fill, a.vessel_height))
     if a.cell <= 0 or a.cell > 0.5 * a.gap:
@@ -274,6 +275,8 @@ def main(argv=None):
     p.add_argument("--refine-zone", type=float, nargs=2, default=(0.08, 0.05), metavar=("DIAMETER", "HEIGHT"),
                    help="refinement cylinder on the plate (clipped to the vessel in the LIGGGHTS variables)")
     p.add_argument("--count-height", type=float, default=0.06, help="counting disk height above the tube entrance")
+    p.add_argument("--count-height2", type=float, default=0.0,
+                   help="a second counting disk at this height above the tube entrance (0: none; meshes/count2.stl)")
     p.add_argument("--fill", type=float, default=0.05, help="settled bed height (for the particle count estimate)")
     p.add_argument("--max-grain", type=float, default=0.002, help="largest grain diameter the case will hold")
     p.add_argument("--min-grain", type=float, default=0.002,
@@ -385,6 +388,9 @@ def main(argv=None):
     write_stl(os.path.join(md, "nozzle.stl"), band(rn, 0.0, rn, zn, 16) + disk(0.0, rn, zn, 16), "nozzle")
     zc = zb + a.count_height
     write_stl(os.path.join(md, "count.stl"), disk(0.0, ri, zc, FINE_SEGMENTS), "count")
+    zc2 = zb + a.count_height2 if a.count_height2 else 0.0
+    if zc2:
+        write_stl(os.path.join(md, "count2.stl"), disk(0.0, ri, zc2, FINE_SEGMENTS), "count2")
     write_stl(os.path.join(md, "gap.stl"), band(0.5 * (ri + ro), 0.0, 0.5 * (ri + ro), zb, FINE_SEGMENTS), "gap")
 
     # LIGGGHTS variables
@@ -396,7 +402,7 @@ def main(argv=None):
         for k, v in (("R", R), ("H", H), ("tube_ri", ri), ("tube_ro", ro), ("tube_z0", zb), ("tube_z1", zt),
                      ("nozzle_r", rn), ("nozzle_z", zn), ("spray_z0", zn), ("spray_zm", zn + 0.5 * ls),
                      ("spray_z1", zn + ls), ("spray_r", 0.5 * ls * math.tan(math.radians(0.5 * a.spray_angle))),
-                     ("refine_r", rz), ("refine_h", hz), ("count_z", zc), ("fill", a.fill), ("cell", h)):
+                     ("refine_r", rz), ("refine_h", hz), ("count_z", zc), ("count2_z", zc2), ("fill", a.fill), ("cell", h)):
             f.write("variable w_%-9s equal %.9g\n" % (k, v))
     area = math.pi * (R * R - ro * ro + ri * ri)
     nparticles = 0.6 * area * a.fill / (math.pi / 6 * a.max_grain ** 3)

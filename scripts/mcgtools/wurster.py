@@ -100,6 +100,11 @@ def analyse(case, tw0, tw1):
         out["entities_mean"] = sum(r[2] for r in win) / len(win)
         out["primaries"] = win[-1][3]
         out["mean_residence_fix_s"] = win[-1][4]
+    c2 = os.path.join(case, "count2.txt")
+    if os.path.exists(c2):  # a second counting disk (make_wurster.py --count-height2)
+        w2 = [r for r in read_table(c2) if tw0 - 1e-9 <= r[0] <= tw1 + 1e-9]
+        if len(w2) >= 10:
+            out["circulation2_kg_s"], out["circulation2_err"] = block_slope([r[0] for r in w2], [r[1] for r in w2], 5)
     ts, ws = residence_samples(case)
     if ts is not None and out.get("t_end", 0) >= tw1 - 1e-6:
         W = sum(ws)

@@ -164,6 +164,10 @@ def variants(size):
     vs.append(V("mcg4-2-1-wide-count", "MCG 4/2/1, cylinder the whole vessel, counted in the coarsening", "mcg",
                 4, 2, 1, sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz),
                 gen=["--count-height", "0.055"]))
+    # no CG counted at both heights in one run (the disk at 0.05 m and a second at 0.065 m,
+    # count2.txt): what the count plane's height does without any coarsening
+    vs.append(V("nocg-count2", "no CG, a second disk at 0.065 m", "nocg", 1, 0, 1, group="transitions",
+                gen=["--count-height2", "0.055"]))
     return vs
 
 
