@@ -42,7 +42,8 @@ class Generator(unittest.TestCase):
                 (["--tube-inner", "0.036"], "tube inner 0.036 < tube outer 0.034"),
                 (["--tube-length", "0.3"], "must end inside the vessel height"),
                 (["--min-grain", "0.004"], "need 0 < --min-grain 0.004 <= --max-grain 0.002"),
-                (["--tube-segments", "4"], "--tube-segments 4: at least 8")):
+                (["--tube-segments", "4"], "--tube-segments 4: at least 8"),
+                (["--count-height2", "0.5"], "counting plane at 0.5 above the tube entrance must lie inside the tube")):
             out, rc, text = generate(*args)
             self.assertNotEqual(rc, 0, args)
             self.assertIn(msg, text, args)
