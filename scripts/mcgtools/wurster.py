@@ -104,7 +104,10 @@ def analyse(case, tw0, tw1):
     if os.path.exists(c2):  # a second counting disk (make_wurster.py --count-height2)
         w2 = [r for r in read_table(c2) if tw0 - 1e-9 <= r[0] <= tw1 + 1e-9]
         if len(w2) >= 10:
-            out["circulation2_kg_s"], out["circulation2_err"] = block_slope([r[0] for r in w2], [r[1] for r in w2], 5)
+            t2 = [r[0] for r in w2]
+            for key, col in (("circulation2", 1), ("down1", 2), ("down2", 3)):
+                if all(len(r) > col for r in w2):
+                    out[key + "_kg_s"], out[key + "_err"] = block_slope(t2, [r[col] for r in w2], 5)
     ts, ws = residence_samples(case)
     if ts is not None and out.get("t_end", 0) >= tw1 - 1e-6:
         W = sum(ws)

@@ -168,6 +168,11 @@ def variants(size):
     # count2.txt): what the count plane's height does without any coarsening
     vs.append(V("nocg-count2", "no CG, a second disk at 0.065 m", "nocg", 1, 0, 1, group="transitions",
                 gen=["--count-height2", "0.055"]))
+    # wide again with both disks and the downward counts at each (count2.txt): the same run as
+    # wide and wide-count, whose net fluxes (up - down) must agree between the two heights
+    vs.append(V("mcg4-2-1-wide-count2", "MCG 4/2/1, cylinder the whole vessel, both disks", "mcg", 4, 2, 1,
+                sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz),
+                gen=["--count-height2", "0.055"]))
     return vs
 
 
