@@ -24,7 +24,7 @@
 
 using namespace LAMMPS_NS;
 
-FixMcgCoarsen::FixMcgCoarsen(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), search_(2.0)
+FixMcgCoarsen::FixMcgCoarsen(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), search_(2.0), place_(mcg::Placement::Random)
 {
   char msg[200];
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
@@ -33,8 +33,13 @@ FixMcgCoarsen::FixMcgCoarsen(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp
     if (strcmp(arg[iarg], "search") == 0) {
       search_ = a.positive(iarg, "a distance in regular diameters");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "place") == 0) {
+      // random (default): the grain at either partner's place, drawn per pair; lower_tag:
+      // always at the lower-tag partner's (the earlier code's rule, for comparison runs)
+      place_ = a.second_of(iarg, "random", "lower_tag") ? mcg::Placement::LowerTag : mcg::Placement::Random;
+      iarg += 2;
     } else {
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, search)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, search, place)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
@@ -71,5 +76,5 @@ int FixMcgCoarsen::apply(LIGGGHTS_MCG::Entities &e)
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i)
     if ((atom->mask[i] & groupbit) && wants(i) && !marked(i) && inside(atom->x[i]) && !refined_here(i)) cand.push_back(i);
-  return LIGGGHTS_MCG::coarsen_candidates(lmp, factor_, e, cand, search_);
+  return LIGGGHTS_MCG::coarsen_candidates(lmp, factor_, e, cand, search_, place_);
 }

@@ -20,6 +20,7 @@ FixStyle(mcg/coarsen,FixMcgCoarsen)
 
 #include <vector>
 #include "fix_mcg_zone.h"
+#include "pairing.h"
 
 namespace LAMMPS_NS {
 
@@ -36,6 +37,7 @@ class FixMcgCoarsen : public FixMcgZone {
   bool refined_here(int i);
 
   double search_;
+  mcg::Placement place_;  // where a bundled grain is placed (physics/pairing.h)
   std::vector<class FixMcgRefine *> refiners_;
 };
 

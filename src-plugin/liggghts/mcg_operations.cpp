@@ -66,26 +66,30 @@ std::vector<double> allgather_rows(MPI_Comm world, const std::vector<double> &mi
   return all;
 }
 
-/* The candidates of every rank are gathered (position, key, search radius, tag: 6 numbers
-   each), and every rank pairs the same global set by the same rule (physics/pairing.h, in
+/* The candidates of every rank are gathered (position, key, search radius, tag, radius: 7
+   numbers each), and every rank pairs the same global set by the same rule (physics/pairing.h, in
    tag order, minimum-image distances along periodic axes): the pairs do not depend on the
    decomposition, and a pair across a rank boundary or a periodic boundary is made like any
-   other. The owner of the lower-tag partner a makes the grain; the owner of b sends b's
-   record (mass, velocities, groups, properties) to it and deletes b. */
-int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std::vector<int> &candidates, double search)
+   other. The owner of the lower-tag partner a makes the grain, at the place and with the
+   radius of the partner `place` picks (b's place: a's plus the minimum-image distance to b;
+   the grain may then lie on another rank, and the exchange that follows moves it there); the
+   owner of b sends b's record (mass, velocities, groups, properties) to it and deletes b. */
+int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std::vector<int> &candidates, double search,
+                       mcg::Placement place)
 {
   Atom *atom = lmp->atom;
   Domain *domain = lmp->domain;
   MPI_Comm world = lmp->world;
   const int me = lmp->comm->me;
   const int ntypes = atom->ntypes;
-  const int NC = 6;
+  const int NC = 7;
   std::vector<double> mine;
   for (int i : candidates) {
     const double l = factor->factor()[i];
     const double rec[NC] = {atom->x[i][0], atom->x[i][1], atom->x[i][2],
                             (double)mcg::pairing_key(l, atom->type[i], ntypes),
-                            search * l * factor->primary_diameter(atom->type[i]), (double)atom->tag[i]};
+                            search * l * factor->primary_diameter(atom->type[i]), (double)atom->tag[i],
+                            atom->radius[i]};
     mine.insert(mine.end(), rec, rec + NC);
   }
   std::vector<int> from;  // owner rank of every gathered candidate
@@ -93,7 +97,9 @@ int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std
   const int n = (int)from.size();
   if (n < 2) return 0;
   std::vector<mcg::Candidate> cand(n);
+  std::vector<double> radius(n);
   for (int k = 0; k < n; ++k) {
+    radius[k] = all[(size_t)NC * k + 6];
     const double *r = &all[(size_t)NC * k];
     mcg::Candidate &c = cand[k];
     for (int d = 0; d < 3; ++d) c.x[d] = r[d];
@@ -146,19 +152,27 @@ int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std
     }
     const Record B(rb);
     const double ma = atom->rmass[a], mb = B.mass(), m = ma + mb;
-    const double xa[3] = {atom->x[a][0], atom->x[a][1], atom->x[a][2]};
+    // the grain's place and start radius: those of a or of b
+    const bool at_b = place == mcg::Placement::Random && mcg::place_at_second(cand[pr.first].id, cand[pr.second].id);
+    double xg[3] = {atom->x[a][0], atom->x[a][1], atom->x[a][2]};
+    if (at_b)
+      for (int d = 0; d < 3; ++d) {
+        double dx = cand[pr.second].x[d] - cand[pr.first].x[d];
+        if (box.periodic[d]) dx -= box.len[d] * std::round(dx / box.len[d]);
+        xg[d] += dx;
+      }
+    const double rg = at_b ? radius[pr.second] : atom->radius[a];
     const double l = mcg::bundled_factor(factor->factor()[a]);
-    // the paper's rule w = (w1 + w2) / (2 cbrt 2) holds at the regular size; growth from a's
-    // radius keeps I omega, so the grain is born (r_reg / r_a)^2 faster
+    // the paper's rule w = (w1 + w2) / (2 cbrt 2) holds at the regular size; growth from the
+    // start radius keeps I omega, so the grain is born (r_reg / r_start)^2 faster
     const double r_reg = 0.5 * l * factor->primary_diameter(atom->type[a]);
-    const double ra = atom->radius[a];
-    const double w_scale = 1.0 / (2.0 * std::cbrt(2.0)) * (factor->keeps_spin() ? (r_reg / ra) * (r_reg / ra) : 1.0);
+    const double w_scale = 1.0 / (2.0 * std::cbrt(2.0)) * (factor->keeps_spin() ? (r_reg / rg) * (r_reg / rg) : 1.0);
     double v[3], w[3];
     for (int d = 0; d < 3; ++d) {
       v[d] = (ma * atom->v[a][d] + mb * B.v()[d]) / m;
       w[d] = (atom->omega[a][d] + B.omega()[d]) * w_scale;
     }
-    e.create_merged(a, rb, xa, ra, l, v, w);
+    e.create_merged(a, rb, xg, rg, l, v, w);
     e.remove(a);
     ++made;
   }

@@ -11,6 +11,7 @@
 #include <mpi.h>
 #include <vector>
 
+#include "pairing.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -34,8 +35,10 @@ void refine_entity(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, int p, double
 
 /* pair the candidates (local indices) of every rank, each with its nearest candidate of the
    same factor and type within search regular diameters, and bundle every pair (collective:
-   every rank calls it, with or without candidates). Returns the grains made on this rank. */
-int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std::vector<int> &candidates, double search);
+   every rank calls it, with or without candidates), each grain at the place of the partner
+   `place` picks (physics/pairing.h). Returns the grains made on this rank. */
+int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std::vector<int> &candidates, double search,
+                       mcg::Placement place = mcg::Placement::Random);
 
 /* every rank's rows of `width` numbers, in rank order, on every rank; from[k]: the rank of row k */
 std::vector<double> allgather_rows(MPI_Comm world, const std::vector<double> &mine, int width, std::vector<int> &from);

@@ -36,6 +36,29 @@ inline long long pairing_key(double l, int type, int ntypes)
   return std::llround(l * 1e6) * (long long)(ntypes + 1) + type;
 }
 
+/* Where the grain bundled from a pair is placed: at one partner's place, with its radius (the
+   paper's rule; the grain inherits that partner's overlaps and no other). Which partner must
+   not follow the processing order: the lower tag is, in a stream, mostly the entity made
+   earlier and so the one further downstream (in the Wurster tube 84 % of the bundled pairs
+   above l = 1 had the lower tag above), and placing every grain there moves the other
+   partner's mass downstream by the pair's distance, a transport no force made, which a
+   counting plane in the stream sees as mass that crossed it uncounted. The partner is drawn
+   by a hash of the two tags instead: each with probability 1/2, independent of the order,
+   the positions and the decomposition, the same on every rank. */
+enum class Placement { Random, LowerTag };
+
+inline bool place_at_second(long ida, long idb)
+{
+  unsigned long long z = ((unsigned long long)std::min(ida, idb) << 32) ^ (unsigned long long)std::max(ida, idb);
+  z += 0x9e3779b97f4a7c15ULL;  // splitmix64
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  const bool low_bit = (z & 1ULL) != 0;
+  // the answer refers to the second argument: swapping the arguments swaps it
+  return ida < idb ? low_bit : !low_bit;
+}
+
 /* the box, for periodic images: along a periodic axis, distances are minimum-image ones */
 struct PairBox {
   bool periodic[3] = {false, false, false};

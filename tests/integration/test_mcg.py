@@ -293,6 +293,40 @@ run 2000
         self.assertEqual(a["ncoa"], 1)
         self.assertEqual(a["rep"], 5)
 
+    def stream_pass(self, place):
+        # 256 pairs at rest, no gravity, no contacts: in each pair the lower tag lies 1.5 d
+        # above its partner (as in a rising stream, where the entity made earlier is ahead).
+        # One coarsening pass bundles every pair; the mass-weighted mean height says where
+        # the grains went
+        lx, ly, lz = 0.064, 0.032, 0.012
+        s = base(lx=lx, ly=ly, lz=lz, boundary="f f f", gravity=False, floor=False)
+        tag, pts = 0, []
+        for ix in range(16):
+            for iy in range(8):
+                for iz in range(2):
+                    x, y, z = 0.002 + 0.004 * ix, 0.002 + 0.004 * iy, 0.003 + 0.005 * iz
+                    pts += [(x, y, z + 1.5 * DP), (x, y, z)]  # the upper one first: the lower tag
+        s += "".join(single(i + 1, *q, DP) for i, q in enumerate(pts))
+        s += 'run 1\nprint "MCG before $(xcm(all,z)) $(count(all))"\n'
+        s += """region all2 block INF INF INF INF INF INF units box
+fix coarse all mcg/coarsen region all2 target 2 every 10 place %s
+run 10
+print "MCG after $(xcm(all,z)) $(count(all))"
+""" % place
+        _, out = H.run(s)
+        b, a = H.marked(out, "before"), H.marked(out, "after")
+        self.assertEqual(a[1], b[1] / 2, "every pair must bundle in the one pass")
+        return b[1] / 2, (a[0] - b[0]) / (1.5 * DP)  # pairs; shift of the mean in pair distances
+
+    def test_bundled_grains_do_not_move_mass_downstream(self):
+        # always at the lower-tag partner (the earlier rule): every pair's mass moves up by
+        # half the pair's distance; the default draws the partner per pair: the shift's mean
+        # is zero within its scatter, 1 / (2 sqrt(pairs)) pair distances
+        n, shift_low = self.stream_pass("lower_tag")
+        self.assertAlmostEqual(shift_low, 0.5, delta=1e-6)
+        n, shift = self.stream_pass("random")
+        self.assertLess(abs(shift), 3 * 0.5 / math.sqrt(n), "bundling moved mass along the stream")
+
     def bed_one_pass(self, np_):
         # a loose bed at rest (no gravity, no contacts: positions the same on any rank count),
         # periodic in x and y, and one coarsening pass over the whole box, which spans the

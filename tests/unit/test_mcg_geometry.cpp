@@ -198,6 +198,25 @@ std::vector<std::pair<int, int>> pair_brute(const std::vector<Candidate> &c, con
 }
 }  // namespace
 
+// the partner whose place a bundled grain takes: the same whichever order the two IDs come
+// in, and either partner half of the time, also for the runs of neighbouring IDs a stream
+// makes (consecutive tags, tags a fixed step apart)
+TEST(Pairing, PlacementDrawIsSymmetricAndFair)
+{
+  for (long step : {1L, 2L, 7L, 1000L}) {
+    int second = 0, n = 0;
+    for (long a = 1; a <= 20000; ++a) {
+      const long b = a + step;
+      const bool s = mcg::place_at_second(a, b);
+      EXPECT_EQ(s, !mcg::place_at_second(b, a)) << a << " " << b;
+      second += s;
+      ++n;
+    }
+    // binomial(20000, 1/2): standard deviation 71
+    EXPECT_NEAR(second, n / 2, 4 * 71) << "step " << step;
+  }
+}
+
 TEST(Pairing, KeysSeparateFactorsAndTypesKnownOrNot)
 {
   const double c2 = std::cbrt(2.0), c4 = std::cbrt(4.0);
