@@ -171,7 +171,12 @@ def variants(size):
     # wide again with both disks and the downward counts at each (count2.txt): the same run as
     # wide and wide-count, whose net fluxes (up - down) must agree between the two heights
     vs.append(V("mcg4-2-1-wide-count2", "MCG 4/2/1, cylinder the whole vessel, both disks", "mcg", 4, 2, 1,
-                sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz),
+                sets=["refr=%g" % R, "cplace=lower_tag"], group="transitions", paper_res=0.09, paper_circ=0.072,
+                zone=(R, hz), gen=["--count-height2", "0.055"]))
+    # the same with bundled grains placed at a partner drawn per pair (fix mcg/coarsen place
+    # random, the default since): the two disks must now read alike
+    vs.append(V("mcg4-2-1-wide-rand", "MCG 4/2/1, cylinder the whole vessel, both disks, random placement", "mcg",
+                4, 2, 1, sets=["refr=%g" % R], group="transitions", paper_res=0.09, paper_circ=0.072, zone=(R, hz),
                 gen=["--count-height2", "0.055"]))
     return vs
 
@@ -400,7 +405,8 @@ def adopt(a):
         wall = WP.solver_cpu(log, clock="ClockTime")
         cmd = ["python3", "scripts/run_wurster.py", "--size", a.size, "--mode", v.mode, "--l", str(v.l), "--lmid",
                str(v.lmid), "--lmin", str(v.lmin), "--law", v.law, "--tend", str(a.tend), "--tw0", str(a.tw0),
-               "--tw1", str(a.tw1), "--out", os.path.relpath(d, ROOT)] + sum((["--set", s_] for s_ in v.sets), [])
+               "--tw1", str(a.tw1), "--out", os.path.relpath(d, ROOT)] + sum((["--set", s_] for s_ in v.sets), []) \
+            + (["--"] + v.gen if v.gen else [])
         meta = dict(name=v.name, wall_s=wall, rc=0, revision=a.revision or rev, command=" ".join(cmd),
                     finished=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(log))),
                     tend=a.tend, tw0=a.tw0, tw1=a.tw1, size=a.size, note="adopted: the driver was stopped while it ran")
