@@ -348,7 +348,7 @@ def pack(a):
         d = os.path.join(run_root(a.size), v.name)
         if not os.path.isdir(d) or (a.only and v.name not in a.only):
             continue
-        names = ["run.json", "continuations.txt", "wurster.txt", "geometry.txt", "log.mcgDEMFoam", "log.liggghts"]
+        names = ["run.json", "continuations.txt", "wurster.txt", "count2.txt", "geometry.txt", "log.mcgDEMFoam", "log.liggghts"]
         files = [n for n in names if os.path.exists(os.path.join(d, n))]
         files += [os.path.basename(f) for f in glob.glob(os.path.join(d, "res.*.dump"))]
         snaps = sorted(glob.glob(os.path.join(d, "snap.*.dump")), key=lambda f: int(re.findall(r"(\d+)", f)[-1]))
