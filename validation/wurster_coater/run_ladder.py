@@ -465,7 +465,8 @@ def write_csv(rows, argv, size="tiny", kept=None):
                     "paper_delta_residence", "circulation_g_s", "circulation_err_g_s", "delta_circulation",
                     "paper_delta_circulation", "fraction_never_in_zone", "entities_mean", "n_norm", "paper_n_norm",
                     "wall_s", "cpu_s", "t_norm", "dem_cpu_s", "t_dem_norm", "paper_t_dem_norm", "cfd_share", "coupling_share",
-                    "zone_distance_gaps", "revision", "command"])
+                    "zone_distance_gaps", "revision", "command", "circulation2_g_s", "circulation2_err_g_s",
+                    "down1_g_s", "down2_g_s"])
         order = [v.name for v in variants(size)]
         for r in sorted(rows + list(kept.values()), key=lambda r: order.index(r[0] if isinstance(r, list) else r["name"])):
             if isinstance(r, list):  # carried over
@@ -495,7 +496,10 @@ def write_csv(rows, argv, size="tiny", kept=None):
                         "%.0f" % dem, "%.3f" % (dem / refdem) if ref else "",
                         v.paper_tdem if v.paper_tdem is not None else "",
                         "%.3f" % r.get("cfd", float("nan")), "%.3f" % r.get("coupling", float("nan")),
-                        "%.2f" % zone_distance(*v.zone, **zone_geometry(size)) if v.zone else "", r["revision"], command])
+                        "%.2f" % zone_distance(*v.zone, **zone_geometry(size)) if v.zone else "", r["revision"], command]
+                       # a second disk (count2.txt): its upward count, and the downward ones at both
+                       + ["%.3f" % (1e3 * r[k]) if k in r else "" for k in ("circulation2_kg_s", "circulation2_err",
+                                                                             "down1_kg_s", "down2_kg_s")])
     print("wrote %s" % path)
     return ref
 
