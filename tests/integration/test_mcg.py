@@ -625,6 +625,8 @@ class BadInput(unittest.TestCase):
                    "mcg/coarsen", "keyword 'target' needs a factor, got 'two'")
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target 2 every 10 search 0\n",
                    "'search' must be > 0, got '0'")
+        self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/coarsen region r target 2 every 10 place first\n",
+                   "mcg/coarsen", "keyword 'place' expects 'random' or 'lower_tag', got 'first'")
 
     def test_unreachable_target(self):
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 3 every 10\n",
