@@ -60,11 +60,11 @@ def write_case(a, extra):
     if os.path.exists(wd):
         shutil.rmtree(wd)
     os.makedirs(wd)
-    maxgrain = 0.002 * max(a.l, 1)
+    maxgrain = min(0.002 * max(a.l, 1), 0.01)
     # the finest grain sets the tube mesh's resolution (make_wurster.tube_segments)
     finest = a.l if a.mode == "cg" else (a.lmin if a.mode == "mcg" else 1)
-    gen = [sys.executable, os.path.join(HERE, "make_wurster.py"), "--out", wd, "--max-grain", "%g" % min(maxgrain, 0.01),
-           "--min-grain", "%g" % min(0.002 * max(finest, 1), min(maxgrain, 0.01))]
+    gen = [sys.executable, os.path.join(HERE, "make_wurster.py"), "--out", wd, "--max-grain", "%g" % maxgrain,
+           "--min-grain", "%g" % min(0.002 * max(finest, 1), maxgrain)]
     p = subprocess.run(gen + SIZES[a.size] + extra, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     sys.stdout.write(p.stdout.decode())
     if p.returncode != 0:
