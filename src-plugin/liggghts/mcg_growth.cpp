@@ -68,7 +68,7 @@ void Growth::collect()
   near_start_.assign(ng + 1, 0);
   near_.clear();
   if (ng > 0) {  // nothing more where nothing grows
-    slot_.assign(nlocal, -1);
+    slot_.assign(nlocal + atom->nghost, -1);  // a ghost is never a grower here
     // regular radii of all local and ghost atoms (they change only with a level, which
     // re-neighbours): a look reads them for every neighbour
     const int nall = nlocal + atom->nghost;
@@ -108,58 +108,127 @@ void Growth::select_near()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
   const double *const radius = atom->radius;
-  xnear_.assign(xs, xs + 3 * (size_t)nall);
   const size_t ng = grow_.size();
+  // per local and ghost atom, side by side: its position (held for near_valid) and the part of
+  // the near reach it brings as a neighbour, max(r_j, r_reg_j) + slack; a byte each for
+  // "grows" (its grower's part of the reach is then 2 r_reg - r instead of r_reg) and "is a
+  // local grower" (a ghost grows on its own rank)
+  xnear_.resize(4 * (size_t)nall);
+  growing_.resize(nall);
+  grower_.assign(nall, 0);
+  watched_.assign(nall, 0);
+  for (int j = 0; j < nall; ++j) {
+    double *const p = &xnear_[4 * (size_t)j];
+    p[0] = xs[3 * j];
+    p[1] = xs[3 * j + 1];
+    p[2] = xs[3 * j + 2];
+    p[3] = mcg::near_reach_neighbour(radius[j], rreg_[j], slack_);
+    growing_[j] = radius[j] < rreg_[j] * SHRUNK;
+  }
+  for (size_t k = 0; k < ng; ++k) grower_[grow_[k]] = 1;
   near_start_.assign(ng + 1, 0);
   near_.clear();
   {
-    auto is_near = [&](int i, int j) {
-      const double r = radius[i], r_reg = rreg_[i], r_reg_j = rreg_[j];
-      const bool growing_j = radius[j] < r_reg_j * SHRUNK;
-      const double reach = mcg::near_reach(r, r_reg, radius[j], r_reg_j, growing_j, slack_);
-      const double *const xi = xs + 3 * i, *const xj = xs + 3 * j;
-      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+    const double *const xn = xnear_.data();
+    const char *const growing = growing_.data();
+    // grower i's neighbour j is near within mcg::near_reach, the grower's part (a_still or
+    // a_growing, as j grows or not) plus the neighbour's (held beside its position)
+    auto within = [&](const double *pi, double a_still, double a_growing, int j) {
+      const double *const pj = xn + 4 * j;
+      const double reach = (growing[j] ? a_growing : a_still) + pj[3];
+      const double dx = pi[0] - pj[0], dy = pi[1] - pj[1], dz = pi[2] - pj[2];
       return dx * dx + dy * dy + dz * dz < reach * reach;
+    };
+    auto near_of_grower = [&](int g, int j) {
+      return within(xn + 4 * g, mcg::near_reach_grower(radius[g], rreg_[g], false),
+                    mcg::near_reach_grower(radius[g], rreg_[g], true), j);
     };
     // the pair's half list (newton off): each local pair once, local-ghost pairs on both
     // ranks. The near pairs in list order, then sorted by grower (stable).
+    // Whether j grows is a coin toss along a list: the pairs are written and counted without
+    // a branch (the test is made for every j, its result used only for a grower).
     std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
-    pairs.clear();
+    size_t n = 0;
+    const int *const slot = slot_.data();
+    const char *const grower = grower_.data();
     NeighList *list = force->pair->list;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       const int *const jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
-      const int si = slot_[i];
-      for (int jj = 0; jj < jnum; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const int sj = j < nlocal ? slot_[j] : -1;
-        if (si < 0 && sj < 0) continue;
-        if (si >= 0 && is_near(i, j)) pairs.emplace_back(si, j);
-        if (sj >= 0 && is_near(j, i)) pairs.emplace_back(sj, i);
+      if (pairs.size() < n + 2 * (size_t)jnum) pairs.resize(std::max(2 * pairs.size(), n + 2 * (size_t)jnum));
+      std::pair<int, int> *const out = pairs.data();
+      const double *const pi = xn + 4 * i;
+      if (grower[i]) {
+        watched_[i] = 1;
+        const int si = slot[i];
+        const double a_still = mcg::near_reach_grower(radius[i], rreg_[i], false);
+        const double a_growing = mcg::near_reach_grower(radius[i], rreg_[i], true);
+        for (int jj = 0; jj < jnum; ++jj) {
+          const int j = jlist[jj] & NEIGHMASK;
+          watched_[j] = 1;
+          out[n] = std::make_pair(si, j);
+          n += within(pi, a_still, a_growing, j);
+          out[n] = std::make_pair(slot[j], i);
+          n += grower[j] & near_of_grower(j, i);
+        }
+      } else {
+        char any = 0;
+        for (int jj = 0; jj < jnum; ++jj) {
+          const int j = jlist[jj] & NEIGHMASK;
+          any |= grower[j];
+          watched_[j] |= grower[j];
+          out[n] = std::make_pair(slot[j], i);
+          n += grower[j] & near_of_grower(j, i);
+        }
+        watched_[i] |= any;
       }
     }
-    for (const auto &pr : pairs) ++near_start_[pr.first + 1];
+    // the atoms whose motion can change a near list until the next build: the growers and
+    // their pair-list neighbours (a near list is part of the pair list)
+    watch_.clear();
+    for (int j = 0; j < nall; ++j)
+      if (watched_[j]) watch_.push_back(j);
+    // (pairs_ keeps its length between selections: the first n entries are this one's)
+    for (size_t q = 0; q < n; ++q) ++near_start_[pairs[q].first + 1];
     for (size_t k = 0; k < ng; ++k) near_start_[k + 1] += near_start_[k];
-    near_.resize(pairs.size());
+    near_.resize(n);
     fill_.assign(near_start_.begin(), near_start_.end() - 1);
-    for (const auto &pr : pairs) near_[fill_[pr.first]++] = pr.second;
+    for (size_t q = 0; q < n; ++q) near_[fill_[pairs[q].first]++] = pairs[q].second;
   }
+  // the primitive walls each grower may reach before the near lists are taken again: a plane's
+  // or a cylinder's distance changes by at most the grower's displacement (< slack/2), and a
+  // wall at h >= r_reg changes nothing in a look (GrowthLimit::wall, the work tally)
+  pwall_start_.assign(ng + 1, 0);
+  pwall_.clear();
+  max_near_ = 0;
+  for (size_t k = 0; k < ng; ++k) {
+    const int i = grow_[k];
+    double delta[3];
+    for (size_t w = 0; w < primitive_walls_.size(); ++w) {
+      const double h = primitive_walls_[w]->resolveContact(atom->x[i], radius[i], delta) + radius[i];
+      if (h < rreg_[i] + slack_) pwall_.push_back((int)w);
+    }
+    pwall_start_[k + 1] = (int)pwall_.size();
+    max_near_ = std::max(max_near_, near_start_[k + 1] - near_start_[k]);
+  }
+  cand_.resize(max_near_);
   near_ok_ = true;
 }
 
-/* the near lists hold while no atom has moved by slack/2 since they were taken (a pair then
-   closes by less than the slack); a margin of 1e-9 of the slack keeps the rounding out */
+/* the near lists hold while no grower and no pair-list neighbour of one has moved by slack/2
+   since they were taken (a pair then closes by less than the slack; the others are in no
+   grower's pair list until the next build); a margin of 1e-9 of the slack keeps the rounding out */
 bool Growth::near_valid() const
 {
   if (!near_ok_) return false;
   const int nall = atom->nlocal + atom->nghost;
-  if (xnear_.size() != 3 * (size_t)nall) return false;
+  if (xnear_.size() != 4 * (size_t)nall) return false;
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
-  const double *const x0 = xnear_.data();
+  const double *const x0 = xnear_.data();                    // x, y, z, reach part
   const double lim = 0.25 * slack_ * slack_ * (1.0 - 1e-9);
-  for (int j = 0; j < nall; ++j) {
-    const double *const a = xs + 3 * j, *const b = x0 + 3 * j;
+  for (const int j : watch_) {
+    const double *const a = xs + 3 * j, *const b = x0 + 4 * j;
     const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
     if (dx * dx + dy * dy + dz * dz >= lim) return false;
   }
@@ -235,29 +304,41 @@ bool Growth::step(bool *reneighbor)
     const int *const nb = near_.data() + near_start_[k];
     const int nnb = near_start_[k + 1] - near_start_[k];
     const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
-    reach_.clear();  // the neighbours within the look's reach, in list order, with their distances
+    // a neighbour that i cannot touch even at its regular radius (a growing one: sharing the
+    // gap) changes nothing: the larger of the two reaches is tested first, without j's regular
+    // radius, and without a branch (the test goes either way about half the time): the
+    // candidates are written in list order and counted (cand[].d: the squared distance)
+    Cand *const cand = cand_.data();
+    int nc = 0;
     for (int q = 0; q < nnb; ++q) {
       const int j = nb[q];
       const double *const xj = xs + 3 * j;
       const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      // a neighbour that i cannot touch even at its regular radius (a growing one: sharing
-      // the gap) changes nothing: skip it without the square root. The larger of the two
-      // reaches is tested first, without looking up j's regular radius.
+      const double reach_any = mcg::look_reach(r, r_reg, radius[j], true);
+      cand[nc].j = j;
+      cand[nc].d = d2;
+      nc += d2 < reach_any * reach_any;
+    }
+    // those within the look's reach, compacted in place in list order (cand[].d: the distance)
+    int nr = 0;
+    for (int c = 0; c < nc; ++c) {
+      const int j = cand[c].j;
+      const double d2 = cand[c].d;
       const double rj = radius[j];
-      const double reach_any = mcg::look_reach(r, r_reg, rj, true);
-      if (d2 >= reach_any * reach_any) continue;
       const bool growing_j = rj < rreg_[j] * SHRUNK;
-      const double reach = growing_j ? reach_any : mcg::look_reach(r, r_reg, rj, false);
+      const double reach = mcg::look_reach(r, r_reg, rj, growing_j);
       if (d2 >= reach * reach) continue;
       const double dist = std::sqrt(d2);
-      reach_.push_back(Reach{j, dist});
+      cand[nr].j = j;
+      cand[nr].d = dist;
+      ++nr;
       g.neighbour(dist, rj, growing_j);
     }
     double delta[3];
     hw_.clear();
-    for (PrimitiveWall *pw : primitive_walls_) {
-      const double h = pw->resolveContact(x[i], r, delta) + r;
+    for (int w = pwall_start_[k]; w < pwall_start_[k + 1]; ++w) {
+      const double h = primitive_walls_[pwall_[w]]->resolveContact(x[i], r, delta) + r;
       g.wall(h);
       if (h < r_reg) hw_.push_back(h);
     }
@@ -276,10 +357,12 @@ bool Growth::step(bool *reneighbor)
     const double r_new = g.radius();
     if (r_new > r) {
       // work done on the contacts (a growing neighbour counts its own increment)
-      for (const Reach &n : reach_)
-        if (r_new + radius[n.j] > n.dist)
-          work += mcg::growth_work(table ? table->kn_current(type[i], type[n.j], level[i], level[n.j]) : 0.0, r, r_new,
-                                   radius[n.j], n.dist);
+      for (int c = 0; c < nr; ++c) {
+        const int j = cand[c].j;
+        if (r_new + radius[j] > cand[c].d)
+          work += mcg::growth_work(table ? table->kn_current(type[i], type[j], level[i], level[j]) : 0.0, r, r_new,
+                                   radius[j], cand[c].d);
+      }
       for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
       if (s_.keep_spin) {

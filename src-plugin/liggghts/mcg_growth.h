@@ -12,8 +12,12 @@
    (its regular radius plus theirs, see step()) before some atom has moved by half a slack
    distance (a quarter of the skin). The pair list holds all within the skin, which the largest
    grains set, so for a fine grower it holds several times as many; the near lists are taken
-   from it at each build and again whenever some atom has moved by half the slack. What a look
-   computes is unchanged: the neighbours left out are exactly ones that it would skip. */
+   from it at each build and again whenever a grower or a pair-list neighbour of one has moved
+   by half the slack. Likewise a look resolves only the primitive walls the grower can reach
+   in that time. What a look computes is unchanged: the neighbours and walls left out are
+   exactly ones that it would skip. A look tests the neighbours in two passes: the first,
+   without branches, keeps those within the wider reach (j growing), the second those within
+   j's own reach, with their distances. */
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
@@ -75,7 +79,7 @@ class Growth : protected Pointers {
   bool near_valid() const;
 
   std::vector<int> grow_;                   // local shrunk atoms
-  std::vector<int> slot_;                   // per local atom: its index in grow_, or -1
+  std::vector<int> slot_;                   // per local and ghost atom: its index in grow_, or -1
   std::vector<double> rreg_;                // per local and ghost atom: its regular radius
   std::vector<double> kii_, rate1_;         // per grower: kn of its own contact; relax growth per step
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
@@ -83,12 +87,19 @@ class Growth : protected Pointers {
   std::vector<int> near_start_, near_;
   std::vector<std::pair<int, int> > pairs_;  // select_near's scratch: (grower slot, neighbour)
   std::vector<int> fill_;                   // select_near's scratch
-  std::vector<double> xnear_;               // x of every local and ghost atom when near_ was taken
+  std::vector<double> xnear_;               // x, y, z of every local and ghost atom when near_ was taken, and
+                                            // its part of the near reach, max(r, r_reg) + slack (stride 4)
+  std::vector<char> watched_;               // select_near's scratch: 1 for a grower or a pair-list neighbour of one
+  std::vector<int> watch_;                  // those atoms: near_valid checks their motion only
+  std::vector<char> growing_;               // select_near's scratch: 1 for a shrunk atom, per local and ghost atom
   double slack_;                            // distance the near lists leave for motion (0: off)
   bool near_ok_;                            // near_ was taken (false until the first collect)
   std::vector<double> hold_;                // x, y, z, r at the last neighbour build
-  struct Reach { int j; double dist; };
-  std::vector<Reach> reach_;                // a look's neighbours within its reach (scratch)
+  std::vector<char> grower_;                // select_near's scratch: 1 for a local grower, per local and ghost atom
+  std::vector<int> pwall_start_, pwall_;     // grower k's primitive walls within reach: pwall_[pwall_start_[k] ..]
+  int max_near_ = 0;                        // longest near list
+  struct Cand { int j; double d; };
+  std::vector<Cand> cand_;                  // a look's candidates, then those within its reach (scratch, max_near_ long)
   std::vector<double> hw_;                  // a look's wall distances within reach (scratch)
   struct TriRef { FixMeshSurface *mesh; int tri; };
   std::vector<std::vector<TriRef> > tri_;

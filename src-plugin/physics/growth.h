@@ -123,9 +123,12 @@ inline double look_reach(double r, double r_reg, double rj, bool growing_j)
    or a neighbour build: radii only grow between builds (r up to r_reg, rj up to its regular
    r_reg_j, or more if it is already above it), and a j that stops growing has the smaller
    reach. */
+inline double near_reach_grower(double r, double r_reg, bool growing_j) { return growing_j ? 2.0 * r_reg - r : r_reg; }
+inline double near_reach_neighbour(double rj, double r_reg_j, double slack) { return std::max(rj, r_reg_j) + slack; }
 inline double near_reach(double r, double r_reg, double rj, double r_reg_j, bool growing_j, double slack)
 {
-  return (growing_j ? 2.0 * r_reg - r : r_reg) + std::max(rj, r_reg_j) + slack;
+  // the grower's part and the neighbour's: a selection takes the neighbour's once per atom
+  return near_reach_grower(r, r_reg, growing_j) + near_reach_neighbour(rj, r_reg_j, slack);
 }
 
 /* elastic energy a radius change r -> r_new stores in one linear contact of stiffness k with

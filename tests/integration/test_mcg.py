@@ -464,7 +464,11 @@ region all2 block INF INF INF INF INF INF units box
 fix fine all mcg/refine region all2 target 1 every 100
 variable xmin equal bound(all,xmin)
 variable zmin equal bound(all,zmin)
-fix wb all ave/time 10 1 10 v_xmin v_zmin c_dmax file wb.txt
+compute rad all property/atom radius
+variable wo1 atom c_rad-x
+variable wo2 atom x+c_rad-0.012
+compute wmax all reduce max v_wo1 v_wo2
+fix wb all ave/time 10 1 10 v_xmin v_zmin c_dmax c_wmax[1] c_wmax[2] file wb.txt
 run 10000
 """ + STATE.format(tag="after")
         wd, out = H.run(s, files=files)
@@ -474,6 +478,10 @@ run 10000
         self.assertGreater(min(r[1] for r in wb), 0.0)
         self.assertGreater(min(r[2] for r in wb), 0.0)
         self.assertLess(max(r[3] for r in wb) / DP, 0.15 + 0.01)
+        # growers beside the side walls respect them as they do their neighbours (a look
+        # resolves only the walls a grower can reach before its near lists are taken again)
+        wo = max(max(r[4], r[5]) for r in wb)
+        self.assertLess(wo / DP, 0.15 + 0.01, "largest side-wall overlap %g" % wo)
 
 
 class FastAndTimestep(unittest.TestCase):
