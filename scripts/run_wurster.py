@@ -21,6 +21,7 @@ are dropped, the mass counted up the tube so far is carried on, and the run goes
 its wall time in continuations.txt.
 """
 import argparse
+import math
 import os
 import shutil
 import subprocess
@@ -79,6 +80,7 @@ def write_case(a, extra):
     foam.set_entry(cd, "deltaT", "%g" % (100 * DT_DEM))
     foam.set_entry(cd, "writeInterval", "%g" % a.write)
     foam.set_entry(os.path.join(sysd, "decomposeParDict"), "numberOfSubdomains", str(a.np))
+    foam.set_entry(os.path.join(sysd, "decomposeParDict"), "coeffs/n", "(%d %d 1)" % split_xy(a.np))
     foam.set_entry(os.path.join(cst, "turbulenceProperties"), "simulationType",
                    "RAS" if a.turbulence == "kEpsilon" else "laminar")
     var = [("mode", a.mode), ("l", a.l), ("lmid", a.lmid), ("lmin", a.lmin), ("law", a.law), ("tw0", a.tw0),
@@ -167,6 +169,12 @@ def continue_run(a):
         foam.set_entry(os.path.join(wd, "system", "controlDict"), "endTime", "%g" % a.tend)
     print("run_wurster: continuing %s from t = %s (%s), mass up the tube so far %.6g kg" % (wd, tname, os.path.basename(rfile), mup0))
     return solve(wd, a.np, append=True)
+
+
+def split_xy(n):
+    """the fluid's decomposition across the vessel (x, y) for n ranks: a x b = n, a >= b, a - b least"""
+    b = max(k for k in range(1, int(math.isqrt(n)) + 1) if n % k == 0)
+    return n // b, b
 
 
 def solve(wd, np_, append=False):

@@ -105,6 +105,29 @@ class Generator(unittest.TestCase):
         shutil.rmtree(out)
 
 
+    @unittest.skipUnless(shutil.which("decomposePar"), "needs OpenFOAM's decomposePar")
+    def test_case_decomposes_for_two_ranks(self):
+        # run_wurster.py --np 2 decomposes the fluid before it starts mcgDEMFoam -parallel: with
+        # the OpenFOAM this project builds against (no scotch), into two halves across the vessel
+        out = tempfile.mkdtemp(prefix="mcgwurster-np2-")
+        p = subprocess.run([sys.executable, RUN, "--size", "tiny", "--no-run", "--np", "2", "--out", out],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        self.assertEqual(p.returncode, 0, p.stdout.decode())
+        ncell = int(re.search(r"make_wurster: (\d+) cells", p.stdout.decode()).group(1))
+        env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"), PWD=out)
+        p = subprocess.run(["decomposePar", "-force"], cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
+        text = p.stdout.decode()
+        self.assertEqual(p.returncode, 0, text[-2000:])
+        self.assertNotIn("FOAM FATAL", text)
+        cells = [int(x) for x in re.findall(r"Number of cells = (\d+)", text)]
+        self.assertEqual(len(cells), 2, text[-2000:])  # per processor
+        self.assertEqual(sum(cells), ncell)
+        self.assertLess(abs(cells[0] - cells[1]), 0.05 * ncell, cells)
+        for k in (0, 1):
+            self.assertTrue(os.path.isdir(os.path.join(out, "processor%d" % k)))
+        shutil.rmtree(out)
+
+
 class ShortRun(unittest.TestCase):
     def test_mcg_4_2_1_keeps_primaries_and_counts_residence(self):
         out = tempfile.mkdtemp(prefix="mcgwurster-run-")
