@@ -14,7 +14,8 @@ Cases (all MCG, small size unless said, a shortened discharge so that a run take
 
 Prints, per case, the wall time of the whole run (set-up, filling, settling and discharge,
 as a user waits for it) at 1 and 2 ranks, the speed-up and the efficiency speed-up / 2; for
-the LIGGGHTS cases also the loop time of the discharge alone. Repetitions are interleaved
+the LIGGGHTS cases also the loop time of the discharge alone, for the Wurster case the solver's
+time loop (DEM + CFD + coupling) and its shares. Repetitions are interleaved
 (1, 2, 1, 2, ...) and the medians compared. The machine is named in the first line.
 
 --ceiling also runs two copies of the 1-rank run at the same time (nothing shared between
@@ -76,9 +77,24 @@ def wurster_case():
         wall = time.time() - t0
         if p.returncode != 0:
             sys.exit("scaling: wurster failed at -np %d:\n%s" % (np_, p.stdout.decode(errors="replace")[-3000:]))
+        # the solver's own account of its time loop: DEM, CFD and coupling seconds
+        loop, shares = float("nan"), None
+        try:
+            log = open(os.path.join(wd, "case", "log.mcgDEMFoam"), errors="replace").read()
+            m = re.findall(r"mcg coupling \(run\): time shares DEM ([0-9.eE+-]+)%, CFD ([0-9.eE+-]+)%, "
+                           r"coupling ([0-9.eE+-]+)% of ([0-9.eE+-]+) s", log)
+            if m:
+                dem, cfd, cpl, loop = (float(v) for v in m[-1])
+                shares = "DEM %.0f %%, CFD %.0f %%, coupling %.0f %%" % (dem, cfd, cpl)
+        except OSError:
+            pass
+        SHARES.setdefault(np_, []).append(shares)
         shutil.rmtree(wd, ignore_errors=True)
-        return wall, float("nan"), 0
+        return wall, loop, 0
     return run
+
+
+SHARES = {}  # per rank count: the Wurster runs' time shares (the solver's report)
 
 
 CASES = {
@@ -116,9 +132,11 @@ def main():
         label, run = CASES[n]
         res = {1: [], 2: []}
         pair = []
+        seen = {}
         for _ in range(a.reps):
             for np_ in (1, 2):
                 res[np_].append(run(np_, a.tend))
+            seen = {k: v[-1] for k, v in SHARES.items() if v and v[-1]}  # not the ceiling's copies
             if a.ceiling:
                 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
                     both = list(ex.map(lambda _: run(1, a.tend), range(2)))
@@ -134,6 +152,10 @@ def main():
             ceil = 2.0 * w1 / wp
             line += " %10.1f %8.2f %8.0f%%" % (wp, ceil, 100.0 * (w1 / w2) / ceil)
         print(line, flush=True)
+        if seen:
+            print("  time loop shares (last repetition): " + "; ".join("np%d %s" % kv for kv in sorted(seen.items())),
+                  flush=True)
+        SHARES.clear()
 
 
 if __name__ == "__main__":
