@@ -22,7 +22,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixMcgResidence::FixMcgResidence(LAMMPS *lmp, int narg, char **arg)
-  : Fix(lmp, narg, arg), region_id_(NULL), prop_id_(NULL), region_(NULL), t0_(0.0), t1_(-1.0),
+  : Fix(lmp, narg, arg), region_id_(NULL), prop_id_(NULL), region_(NULL), bbox_(false), t0_(0.0), t1_(-1.0),
     fix_rec_(NULL), factor_(NULL), sums_step_(-1)
 {
   bool have_start = false, have_end = false;
@@ -96,9 +96,23 @@ void FixMcgResidence::init()
     error->fix_error(FLERR, this, msg);
   }
   region_ = domain->regions[ir];
+  bbox_ = region_->bboxflag && !region_->dynamic_check();
+  if (bbox_) {
+    lo_[0] = region_->extent_xlo; lo_[1] = region_->extent_ylo; lo_[2] = region_->extent_zlo;
+    hi_[0] = region_->extent_xhi; hi_[1] = region_->extent_yhi; hi_[2] = region_->extent_zhi;
+  }
   fix_rec_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(prop_id_, "property/atom", "vector", 2, 0, style));
   factor_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
+}
+
+/* the region's own test, after the bounding box (strict: a point on the box goes to the test) */
+bool FixMcgResidence::in_region(const double *x) const
+{
+  if (bbox_)
+    for (int d = 0; d < 3; ++d)
+      if (x[d] < lo_[d] || x[d] > hi_[d]) return false;
+  return region_->match(x[0], x[1], x[2]);
 }
 
 void FixMcgResidence::end_of_step()
@@ -114,7 +128,7 @@ void FixMcgResidence::end_of_step()
   const int *mask = atom->mask;
   region_->prematch();
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit) || !region_->match(x[i][0], x[i][1], x[i][2])) continue;
+    if (!(mask[i] & groupbit) || !in_region(x[i])) continue;
     mcg::residence::Record r{rec[i][0], rec[i][1]};
     mcg::residence::add(r, dt);
     rec[i][0] = r.mean;
@@ -137,7 +151,7 @@ double FixMcgResidence::compute_vector(int n)
       if (!(mask[i] & groupbit)) continue;
       const double w = l ? l[i] * l[i] * l[i] : 1.0;
       loc[0] += w * rec[i][0];
-      if (region_ && region_->match(x[i][0], x[i][1], x[i][2])) loc[1] += w;
+      if (region_ && in_region(x[i])) loc[1] += w;
       loc[2] += w;
       if (rec[i][0] > 0.0) loc[3] += w;
     }

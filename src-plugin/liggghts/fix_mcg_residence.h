@@ -41,6 +41,11 @@ class FixMcgResidence : public Fix {
   char *region_id_;
   char *prop_id_;
   class Region *region_;
+  // the region's bounding box when LIGGGHTS knows one (a bounded, fixed region): an entity
+  // outside it is not tested against the region (most of a bed is far from a spray zone)
+  bool bbox_;
+  double lo_[3], hi_[3];
+  bool in_region(const double *x) const;
   double t0_, t1_;
   class FixPropertyAtom *fix_rec_;
   class FixMcgFactor *factor_;
