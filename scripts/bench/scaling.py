@@ -62,7 +62,7 @@ def liggghts_case(example, extra):
             sys.exit("scaling: %s failed at -np %d:\n%s" % (example, np_, log[-3000:]))
         bal = re.findall(r"fix mcg/balance \S+ step \d+: imbalance ([0-9.]+) -> ([0-9.]+)", log)
         shutil.rmtree(wd, ignore_errors=True)
-        return wall, float(loops[-1][0]), len(bal)
+        return wall, float(loops[-1][0]), len(bal), None
     return run
 
 
@@ -88,13 +88,9 @@ def wurster_case():
                 shares = "DEM %.0f %%, CFD %.0f %%, coupling %.0f %%" % (dem, cfd, cpl)
         except OSError:
             pass
-        SHARES.setdefault(np_, []).append(shares)
         shutil.rmtree(wd, ignore_errors=True)
-        return wall, loop, 0
+        return wall, loop, 0, shares
     return run
-
-
-SHARES = {}  # per rank count: the Wurster runs' time shares (the solver's report)
 
 
 CASES = {
@@ -132,11 +128,9 @@ def main():
         label, run = CASES[n]
         res = {1: [], 2: []}
         pair = []
-        seen = {}
         for _ in range(a.reps):
             for np_ in (1, 2):
                 res[np_].append(run(np_, a.tend))
-            seen = {k: v[-1] for k, v in SHARES.items() if v and v[-1]}  # not the ceiling's copies
             if a.ceiling:
                 with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
                     both = list(ex.map(lambda _: run(1, a.tend), range(2)))
@@ -152,10 +146,8 @@ def main():
             ceil = 2.0 * w1 / wp
             line += " %10.1f %8.2f %8.0f%%" % (wp, ceil, 100.0 * (w1 / w2) / ceil)
         print(line, flush=True)
-        if seen:
-            print("  time loop shares (last repetition): " + "; ".join("np%d %s" % kv for kv in sorted(seen.items())),
-                  flush=True)
-        SHARES.clear()
+        if res[1][-1][3] and res[2][-1][3]:  # the solver's shares (Wurster), not the ceiling's copies
+            print("  time loop shares (last repetition): np1 %s; np2 %s" % (res[1][-1][3], res[2][-1][3]), flush=True)
 
 
 if __name__ == "__main__":
