@@ -344,6 +344,61 @@ class LeavingTheMesh(unittest.TestCase):
         self.assertGreater(rows[-1][1], 0.15)  # it did leave
 
 
+def u_channel_mesh():
+    """blockMeshDict of a U: two 10 x 10 x 20 mm arms (x 0-10 and 20-30 mm) on a 30 x 10 x 10 mm
+    base, 5 mm cells, open at the arms' tops; the 10 mm gap between the arms is outside the mesh"""
+    xs, ys, zs = (0, 10, 20, 30), (0, 10), (0, 10, 30)
+    v = lambda i, j, k: 8 * k + 4 * j + i
+    verts = " ".join("(%d %d %d)" % (x, y, z) for z in zs for y in ys for x in xs)
+    def hexa(i, k, nz):
+        ids = (v(i, 0, k), v(i + 1, 0, k), v(i + 1, 1, k), v(i, 1, k),
+               v(i, 0, k + 1), v(i + 1, 0, k + 1), v(i + 1, 1, k + 1), v(i, 1, k + 1))
+        return "hex (%s) (2 2 %d) simpleGrading (1 1 1)" % (" ".join(map(str, ids)), nz)
+    blocks = [hexa(i, 0, 2) for i in range(3)] + [hexa(0, 1, 4), hexa(2, 1, 4)]
+    tops = ["(%d %d %d %d)" % (v(i, 0, 2), v(i + 1, 0, 2), v(i + 1, 1, 2), v(i, 1, 2)) for i in (0, 2)]
+    return ("FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }\n"
+            "convertToMeters 0.001;\nvertices ( %s );\nblocks ( %s );\n"
+            "defaultPatch { name walls; type wall; }\n"
+            "boundary ( outlet { type patch; faces ( %s ); } );\n") % (verts, " ".join(blocks), " ".join(tops))
+
+
+class AcrossAGap(unittest.TestCase):
+    def run_jump(self, np):
+        """a sphere flies at 20 m/s from one arm of a U-shaped mesh across the gap into the other
+        in one CFD step (1 ms): a walk from its last cell toward it stops at the arm's wall. Only
+        the buoyancy acts (no drag to stop it). Returns the output and its x after the step."""
+        wd = C.prepare("settling", {
+            "system/blockMeshDict": [(r"(?s)\A.*\Z", u_channel_mesh().replace("\\", "\\\\"))],
+            "in.liggghts": [(r"single 0.015 0.015 0.14 units box", "single 0.005 0.005 0.025 units box"),
+                            (r"^fix  integr all nve/sphere", "velocity all set 20 0 0\nfix  integr all nve/sphere"),
+                            (r"^fix  out all print .*$",
+                             'variable xx equal x[1]\nfix  out all print 10 "${t} ${xx}" file x.txt screen no title "# time_s x_m"')],
+            "constant/couplingProperties": [(r"^forceModels\s+\([^)]*\);", "forceModels (buoyancy);")],
+            "system/controlDict": [(r"^endTime\s+\S+;", "endTime 1e-3;"), (r"^writeInterval\s+\S+;", "writeInterval 1e-3;")]})
+        open(os.path.join(wd, "system", "decomposeParDict"), "w").write(
+            "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+            "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+        out = C.run(wd, np=np)
+        rows = [l.split() for l in open(os.path.join(wd, "x.txt")) if not l.startswith("#")]
+        return out, float(rows[-1][1])
+
+    def test_particle_found_across_a_gap(self):
+        """the particle is found in the other arm (at one rank: by a tree search after the walk
+        stopped; at two ranks, one arm each, on the rank that holds it): no report of a particle
+        outside the mesh, and its whole volume in the void fraction"""
+        vol = math.pi / 6 * 0.0005 ** 3
+        for np in (1, 2):
+            with self.subTest(np=np):
+                out, x = self.run_jump(np)
+                self.assertGreater(x, 0.021)  # it is in the other arm (x 20-30 mm)
+                self.assertLess(x, 0.029)
+                self.assertFalse("outside the CFD mesh" in out,
+                                 "\n".join(l for l in out.splitlines() if l.startswith("mcg coupling")))
+                rep = C.coupling_report(out)
+                self.assertAlmostEqual(rep["particles"], vol, delta=1e-9 * vol)
+                self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
+
+
 class BadInput(unittest.TestCase):
     def test_missing_coupling_dictionary(self):
         wd = C.prepare("packed_bed")

@@ -40,6 +40,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
         )
     ),
     search_(mesh, polyMesh::FACE_PLANES),
+    localBounds_(mesh.points(), false),
     voidFraction_(voidFractionModel::New(dict_, mesh, search_)),
     usesSlip_(false),
     implicit_(true),
@@ -194,6 +195,8 @@ void particleCoupling::evolve
     {
         const double t0 = wallTime();
         dem_->run(nDem_);
+        // the ranks' DEM parts end at different times: the wait is the DEM's, not the coupling's
+        if (Pstream::parRun()) MPI_Barrier(MPI_COMM_WORLD);
         tDem_ += wallTime() - t0;
     }
     const double t0 = wallTime();
@@ -212,23 +215,23 @@ void particleCoupling::locate(bool first)
     const label n = P_.size();
     const int nproc = Pstream::nProcs(), me = Pstream::myProcNo();
 
-    // each walk starts from the particle's previous cell on this rank
+    // only the particles within this rank's part of the mesh are looked up here; each walk
+    // starts from the particle's previous cell on this rank, and a walk that stops short (at a
+    // baffle such as the Wurster tube, a concave boundary, or with no previous cell here) is
+    // followed by a tree search
     cell_.setSize(n);
     cell_ = -1;
     std::vector<int> owner(n, nproc);
     ownerAll_.assign(n, nproc);
-    const boundBox& bb = mesh_.bounds();
     for (label k = 0; k < n; ++k)
     {
         const point x(P_.x[3*k], P_.x[3*k + 1], P_.x[3*k + 2]);
-        if (!bb.contains(x)) continue;
+        if (!localBounds_.contains(x)) continue;
         auto it = seed_.find(P_.tag[k]);
         const label seed = it == seed_.end() ? -1 : it->second;
         label c = -1;
-        if (seed >= 0 && seed < mesh_.nCells() && mesh_.pointInCell(x, seed, polyMesh::FACE_PLANES))
-            c = seed;
-        else
-            c = search_.findCell(x, seed, true);
+        if (seed >= 0 && seed < mesh_.nCells()) c = search_.findCell(x, seed, true);
+        if (c < 0) c = search_.findCell(x, -1, true);
         if (c >= 0)
         {
             cell_[k] = c;

@@ -41,6 +41,7 @@ class particleCoupling
     const fvMesh& mesh_;
     IOdictionary dict_;
     meshSearch search_;
+    boundBox localBounds_;          // this rank's part of the mesh (mesh_.bounds(): the whole)
     autoPtr<voidFractionModel> voidFraction_;
     PtrList<forceModel> forces_;    // in the order of forceModels
     bool usesSlip_;                 // a model reads the slip velocity (drag)

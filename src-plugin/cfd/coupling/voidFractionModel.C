@@ -40,7 +40,7 @@ autoPtr<voidFractionModel> voidFractionModel::New
 label voidFractionModel::locate(const point& p, label seed) const
 {
     if (seed >= 0 && mesh_.pointInCell(p, seed, polyMesh::FACE_PLANES)) return seed;
-    if (!mesh_.bounds().contains(p)) return -1;
+    if (!localBounds_.contains(p)) return -1;
     return search_.findCell(p, seed, true);
 }
 
@@ -78,7 +78,7 @@ void dividedVoidFraction::share
     const scalar part = ::mcg::voidfraction::sphere_volume(d)/offsets_.size();
     const scalar r = 0.5*d;
     // a particle whose centre is on another rank may still reach into this one
-    if (centreCell < 0 && !mesh_.bounds().overlaps(c, sqr(r))) return;
+    if (centreCell < 0 && !localBounds_.overlaps(c, sqr(r))) return;
     forAll(offsets_, k)
     {
         const label celli = locate(c + r*offsets_[k], centreCell);
@@ -132,7 +132,7 @@ void porousCubeVoidFraction::share
 ) const
 {
     const scalar a = ::mcg::voidfraction::cube_edge(d);
-    if (centreCell < 0 && !mesh_.bounds().overlaps(c, sqr(a)))
+    if (centreCell < 0 && !localBounds_.overlaps(c, sqr(a)))
     {
         return;
     }

@@ -36,6 +36,9 @@ class voidFractionModel
 protected:
     const fvMesh& mesh_;
     const meshSearch& search_;
+    //- the bounding box of this rank's part of the mesh (mesh.bounds() is the whole mesh's in
+    //  a parallel run): points outside it are not looked up here
+    const boundBox localBounds_;
 
     //- cell holding p, walking from seed (-1: tree search); -1 outside this rank's mesh
     label locate(const point& p, label seed) const;
@@ -51,7 +54,7 @@ public:
     );
 
     voidFractionModel(const dictionary&, const fvMesh& mesh, const meshSearch& search)
-    : mesh_(mesh), search_(search)
+    : mesh_(mesh), search_(search), localBounds_(mesh.points(), false)
     {}
 
     static autoPtr<voidFractionModel> New
