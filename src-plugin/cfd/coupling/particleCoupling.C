@@ -55,6 +55,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     solidVolume_(0),
     particleVolume_(0),
     tDem_(0), tCfd_(0), tCouple_(0),
+    tParts_{0, 0, 0, 0},
     nCouplings_(0)
 {
     const wordList forces(dict_.get<wordList>("forceModels"));
@@ -203,10 +204,18 @@ void particleCoupling::evolve
     ++nCouplings_;
 
     dem_->gather(P_);
+    const double t1 = wallTime();
     locate(first);
+    const double t2 = wallTime();
     voidFraction(alpha);
+    const double t3 = wallTime();
     forces(Ksl, Us, fExpl, U, alphaPhi, alpha, p, rho, nu);
-    tCouple_ += wallTime() - t0;
+    const double t4 = wallTime();
+    tParts_[0] += t1 - t0;
+    tParts_[1] += t2 - t1;
+    tParts_[2] += t3 - t2;
+    tParts_[3] += t4 - t3;
+    tCouple_ += t4 - t0;
 }
 
 
@@ -423,6 +432,12 @@ void particleCoupling::report(bool final) const
         << " couplings; particle drag " << particleDrag_ << " N, fluid source "
         << fluidSource_ << " N; solid volume " << solidVolume_ << " of "
         << particleVolume_ << " m^3" << endl;
+    if (final)
+    {
+        Info<< "mcg coupling (run): the coupling's parts (first rank): gather " << tParts_[0]
+            << " s, locate " << tParts_[1] << " s, void fraction " << tParts_[2]
+            << " s, forces " << tParts_[3] << " s" << endl;
+    }
 }
 
 } // namespace mcg

@@ -64,6 +64,7 @@ class particleCoupling
     scalar solidVolume_;    // sum over cells of (1 - eps) V at the last coupling
     scalar particleVolume_; // sum of the located particles' actual volumes
     scalar tDem_, tCfd_, tCouple_;
+    scalar tParts_[4];      // of tCouple_: gather, locate, void fraction, forces
     label nCouplings_;
 
     //- a two-valued keyword of couplingProperties: true for 'first' (the default), false for
