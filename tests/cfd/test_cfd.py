@@ -362,7 +362,21 @@ def u_channel_mesh():
             "boundary ( outlet { type patch; faces ( %s ); } );\n") % (verts, " ".join(blocks), " ".join(tops))
 
 
-class AcrossAGap(unittest.TestCase):
+def baffled_box_mesh():
+    """blockMeshDict of two 10 x 10 x 10 mm blocks side by side in x whose vertices at x = 10 mm
+    are not shared: a zero-thickness wall (baffle) between them, as the Wurster tube; 5 mm cells"""
+    verts, blocks = [], []
+    for x0, x1 in ((0, 10), (10, 20)):
+        b = len(verts)
+        verts += ["(%d %d %d)" % (x, y, z) for z in (0, 10) for x, y in ((x0, 0), (x1, 0), (x1, 10), (x0, 10))]
+        blocks.append("hex (%s) (2 2 2) simpleGrading (1 1 1)" % " ".join(str(b + k) for k in range(8)))
+    return ("FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }\n"
+            "convertToMeters 0.001;\nvertices ( %s );\nblocks ( %s );\n"
+            "defaultPatch { name walls; type wall; }\nboundary ( outlet { type patch; faces ( (4 5 6 7) ); } );\n"
+            % (" ".join(verts), " ".join(blocks)))
+
+
+class WalkStopsShort(unittest.TestCase):
     def run_jump(self, np):
         """a sphere flies at 20 m/s from one arm of a U-shaped mesh across the gap into the other
         in one CFD step (1 ms): a walk from its last cell toward it stops at the arm's wall. Only
@@ -381,6 +395,31 @@ class AcrossAGap(unittest.TestCase):
         out = C.run(wd, np=np)
         rows = [l.split() for l in open(os.path.join(wd, "x.txt")) if not l.startswith("#")]
         return out, float(rows[-1][1])
+
+    def test_volume_across_a_baffle(self):
+        """a 2 mm sphere 0.4 mm from a baffle: part of its cube (porousCube) or of its points
+        (divided) lies in the cell on the baffle's other side, which a walk from its own cell
+        cannot reach; its whole volume is in the void fraction, at 1 and 2 ranks (the baffle
+        between them)"""
+        dp = 0.002
+        vol = math.pi / 6 * dp ** 3
+        for vf in ("porousCube", "divided"):
+            for np in (1, 2):
+                with self.subTest(model=vf, np=np):
+                    wd = C.prepare("settling", {
+                        "system/blockMeshDict": [(r"(?s)\A.*\Z", baffled_box_mesh())],
+                        "in.liggghts": [(r"^variable dp index \S+", "variable dp index %g" % dp),
+                                        (r"single 0.015 0.015 0.14 units box", "single 0.0096 0.005 0.005 units box")],
+                        "constant/couplingProperties": [(r"^forceModels\s+\([^)]*\);", "forceModels (buoyancy);"),
+                                                        (r"^voidFractionModel\s+\S+;", "voidFractionModel %s;" % vf)],
+                        "system/controlDict": [(r"^endTime\s+\S+;", "endTime 1e-3;"),
+                                               (r"^writeInterval\s+\S+;", "writeInterval 1e-3;")]})
+                    open(os.path.join(wd, "system", "decomposeParDict"), "w").write(
+                        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+                        "numberOfSubdomains 2;\nmethod simple;\ncoeffs { n (2 1 1); }\n")
+                    rep = C.coupling_report(C.run(wd, np=np))
+                    self.assertAlmostEqual(rep["particles"], vol, delta=1e-9 * vol)
+                    self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)
 
     def test_particle_found_across_a_gap(self):
         """the particle is found in the other arm (at one rank: by a tree search after the walk

@@ -41,7 +41,10 @@ label voidFractionModel::locate(const point& p, label seed) const
 {
     if (seed >= 0 && mesh_.pointInCell(p, seed, polyMesh::FACE_PLANES)) return seed;
     if (!localBounds_.contains(p)) return -1;
-    return search_.findCell(p, seed, true);
+    const label c = seed >= 0 ? search_.findCell(p, seed, true) : -1;
+    // a walk from the particle's cell stops short at a baffle (a part of a particle on the
+    // Wurster tube's other side) or a concave boundary: a tree search then
+    return c >= 0 ? c : search_.findCell(p, -1, true);
 }
 
 

@@ -40,7 +40,8 @@ protected:
     //  a parallel run): points outside it are not looked up here
     const boundBox localBounds_;
 
-    //- cell holding p, walking from seed (-1: tree search); -1 outside this rank's mesh
+    //- cell holding p, walking from seed (-1, or a walk that stops short: tree search); -1
+    //  outside this rank's mesh
     label locate(const point& p, label seed) const;
 
 public:
