@@ -41,6 +41,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
     ),
     search_(mesh, polyMesh::FACE_PLANES),
     localBounds_(mesh.points(), false),
+    reconstruct_(mesh),
     voidFraction_(voidFractionModel::New(dict_, mesh, search_)),
     usesSlip_(false),
     implicit_(true),
@@ -344,7 +345,7 @@ void particleCoupling::forces
     // divided by the cell's eps. The fluid's implicit source is shifted by the same difference,
     // so that in a steady state it is exactly minus the drag on the particles.
     tmp<volVectorField> tUf;
-    if (superficialSlip_ && usesSlip_) tUf = fvc::reconstruct(alphaPhi)/alpha;
+    if (superficialSlip_ && usesSlip_) tUf = reconstruct_(alphaPhi)/alpha;
     const volVectorField& Uf = tUf.valid() ? tUf() : U;
     force_.assign(3*size_t(n), 0.0);
     Ksl.primitiveFieldRef() = 0;

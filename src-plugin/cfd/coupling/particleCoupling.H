@@ -26,6 +26,7 @@
 #include "meshSearch.H"
 #include "forceModel.H"
 #include "voidFractionModel.H"
+#include "faceReconstruct.H"
 #include "liggghts_bridge.h"
 
 #include <memory>
@@ -42,6 +43,7 @@ class particleCoupling
     IOdictionary dict_;
     meshSearch search_;
     boundBox localBounds_;          // this rank's part of the mesh (mesh_.bounds(): the whole)
+    faceReconstruct reconstruct_;   // fvc::reconstruct, its geometric factor held
     autoPtr<voidFractionModel> voidFraction_;
     PtrList<forceModel> forces_;    // in the order of forceModels
     bool usesSlip_;                 // a model reads the slip velocity (drag)

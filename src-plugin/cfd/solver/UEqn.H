@@ -21,6 +21,6 @@ if (pimple.momentumPredictor())
 {
     solve
     (
-        UEqn == fvc::reconstruct(phiForces/rAUf - alphaf*fvc::snGrad(p)*mesh.magSf())
+        UEqn == reconstruct(phiForces/rAUf - alphaf*fvc::snGrad(p)*mesh.magSf())
     );
 }

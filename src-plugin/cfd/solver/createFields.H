@@ -80,3 +80,6 @@ autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>> turbulenc
         alpha, U, alphaPhi, phi, laminarTransport
     )
 );
+
+// fvc::reconstruct with the mesh's geometric factor built once (coupling/faceReconstruct.H)
+const Foam::mcg::faceReconstruct reconstruct(mesh);

@@ -29,7 +29,7 @@
         {
             phi = phiHbyA - pEqn.flux()/alphaf;
             p.relax();
-            U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
+            U = HbyA + rAU*reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
             U.correctBoundaryConditions();
         }
     }
