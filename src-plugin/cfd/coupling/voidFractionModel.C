@@ -1,6 +1,7 @@
 /* liggghts-mcg: void-fraction models. GPL-2.0-or-later. */
 #include "voidFractionModel.H"
 #include "addToRunTimeSelectionTable.H"
+#include "surfaceFields.H"
 #include "voidfraction.h"
 
 namespace Foam
@@ -125,6 +126,44 @@ porousCubeVoidFraction::porousCubeVoidFraction
         minCellEdge_ = min(minCellEdge_, cmptMin(s));
     }
     reduce(minCellEdge_, minOp<scalar>());
+    // an axis-aligned hexahedron has one face a side: its neighbour there (-1: a boundary, a
+    // baffle or a processor face)
+    nb_.setSize(mesh.nCells());
+    forAll(nb_, c) nb_[c] = -1;
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& Sf = mesh.Sf();
+    forAll(nei, f)
+    {
+        const vector& sf = Sf[f];
+        const direction dir = mag(sf.x()) >= max(mag(sf.y()), mag(sf.z())) ? 0 : (mag(sf.y()) >= mag(sf.z()) ? 1 : 2);
+        const bool up = sf[dir] > 0;   // the neighbour lies on the +dir side of the owner
+        nb_[own[f]][2*dir + (up ? 1 : 0)] = nei[f];
+        nb_[nei[f]][2*dir + (up ? 0 : 1)] = own[f];
+    }
+}
+
+
+label porousCubeVoidFraction::walk(const point& q, label seed, label maxSteps) const
+{
+    label cur = seed;
+    for (label n = 0; n <= maxSteps && cur >= 0; ++n)
+    {
+        // the cell is its bounding box: q is in it, or the walk steps across the face on the
+        // side where q lies farthest out
+        const boundBox& bb = cellBb_[cur];
+        label side = -1;
+        scalar worst = 0;
+        for (direction dir = 0; dir < 3; ++dir)
+        {
+            const scalar below = bb.min()[dir] - q[dir], above = q[dir] - bb.max()[dir];
+            if (below > worst) { worst = below; side = 2*dir; }
+            if (above > worst) { worst = above; side = 2*dir + 1; }
+        }
+        if (side < 0) return cur;
+        cur = nb_[cur][side];
+    }
+    return -1;
 }
 
 
@@ -148,12 +187,16 @@ void porousCubeVoidFraction::share
     const scalar lo0 = -0.5*a;
     const scalar step = a/m;
     DynamicList<label> found;
+    // from the particle's cell, a lattice point lies at most m/2 + 1 cells away along each axis:
+    // a walk from box to box, and the general lookup where it stops (a boundary, a baffle)
+    const label maxSteps = 3*(m/2 + 2);
     for (label i = 0; i <= m; ++i)
     for (label j = 0; j <= m; ++j)
     for (label k = 0; k <= m; ++k)
     {
         const point q(c.x() + lo0 + i*step, c.y() + lo0 + j*step, c.z() + lo0 + k*step);
-        const label celli = locate(q, centreCell);
+        label celli = centreCell >= 0 ? walk(q, centreCell, maxSteps) : -1;
+        if (celli < 0) celli = locate(q, centreCell);
         if (celli < 0 || found.found(celli)) continue;
         found.append(celli);
         const boundBox& bb = cellBb_[celli];

@@ -100,6 +100,11 @@ class porousCubeVoidFraction : public voidFractionModel
 {
     scalar minCellEdge_;
     List<boundBox> cellBb_;
+    List<FixedList<label, 6>> nb_;  // per cell: its neighbour in -x +x -y +y -z +z (-1: none)
+
+    //- the cell holding q by a walk from box to box (at most maxSteps cells; -1: stopped at a
+    //  cell without a neighbour on that side)
+    label walk(const point& q, label seed, label maxSteps) const;
 public:
     TypeName("porousCube");
     porousCubeVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search);
