@@ -13,7 +13,12 @@ faceReconstruct::faceReconstruct(const fvMesh& mesh)
     SfHat_(mesh.Sf()/mesh.magSf()),
     invT_
     (
-        IOobject("mcgReconstructFactor", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        // not registered: the solver and the coupling each hold one
+        IOobject
+        (
+            "mcgReconstructFactor", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
         inv(fvc::surfaceSum(SfHat_*mesh.Sf()))
     )
 {}
