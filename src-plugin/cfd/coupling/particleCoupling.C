@@ -92,19 +92,7 @@ particleCoupling::particleCoupling(const fvMesh& mesh)
                     << exit(FatalIOError);
             }
         }
-        nb_.setSize(mesh_.nCells());
-        forAll(nb_, c) nb_[c] = -1;
-        const labelUList& own = mesh_.owner();
-        const labelUList& nei = mesh_.neighbour();
-        const vectorField& Sf = mesh_.Sf();
-        forAll(nei, f)
-        {
-            const vector& s = Sf[f];
-            const direction d = mag(s.x()) >= max(mag(s.y()), mag(s.z())) ? 0 : (mag(s.y()) >= mag(s.z()) ? 1 : 2);
-            const bool up = s[d] > 0;   // the neighbour lies on the +d side of the owner
-            nb_[own[f]][2*d + (up ? 1 : 0)] = nei[f];
-            nb_[nei[f]][2*d + (up ? 0 : 1)] = own[f];
-        }
+        nb_ = axisNeighbours(mesh_);
     }
     if (alphaMin_ <= 0 || alphaMin_ >= 1)
     {

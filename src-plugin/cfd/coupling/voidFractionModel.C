@@ -104,6 +104,25 @@ bool axisAlignedHex(const fvMesh& mesh, label celli, boundBox& bb)
 }
 
 
+List<FixedList<label, 6>> axisNeighbours(const fvMesh& mesh)
+{
+    List<FixedList<label, 6>> nb(mesh.nCells());
+    forAll(nb, c) nb[c] = -1;
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& Sf = mesh.Sf();
+    forAll(nei, f)
+    {
+        const vector& s = Sf[f];
+        const direction d = mag(s.x()) >= max(mag(s.y()), mag(s.z())) ? 0 : (mag(s.y()) >= mag(s.z()) ? 1 : 2);
+        const bool up = s[d] > 0;   // the neighbour lies on the +d side of the owner
+        nb[own[f]][2*d + (up ? 1 : 0)] = nei[f];
+        nb[nei[f]][2*d + (up ? 0 : 1)] = own[f];
+    }
+    return nb;
+}
+
+
 porousCubeVoidFraction::porousCubeVoidFraction
 (
     const dictionary& dict, const fvMesh& mesh, const meshSearch& search
@@ -126,21 +145,7 @@ porousCubeVoidFraction::porousCubeVoidFraction
         minCellEdge_ = min(minCellEdge_, cmptMin(s));
     }
     reduce(minCellEdge_, minOp<scalar>());
-    // an axis-aligned hexahedron has one face a side: its neighbour there (-1: a boundary, a
-    // baffle or a processor face)
-    nb_.setSize(mesh.nCells());
-    forAll(nb_, c) nb_[c] = -1;
-    const labelUList& own = mesh.owner();
-    const labelUList& nei = mesh.neighbour();
-    const vectorField& Sf = mesh.Sf();
-    forAll(nei, f)
-    {
-        const vector& sf = Sf[f];
-        const direction dir = mag(sf.x()) >= max(mag(sf.y()), mag(sf.z())) ? 0 : (mag(sf.y()) >= mag(sf.z()) ? 1 : 2);
-        const bool up = sf[dir] > 0;   // the neighbour lies on the +dir side of the owner
-        nb_[own[f]][2*dir + (up ? 1 : 0)] = nei[f];
-        nb_[nei[f]][2*dir + (up ? 0 : 1)] = own[f];
-    }
+    nb_ = axisNeighbours(mesh);
 }
 
 

@@ -30,6 +30,11 @@ namespace mcg
 //  of the coupling need
 bool axisAlignedHex(const fvMesh& mesh, label celli, boundBox& bb);
 
+//- per cell of an axis-aligned hexahedral mesh (one face a side), its face neighbour in -x +x
+//  -y +y -z +z (-1: a boundary, a baffle or a processor face): porousCube's walk and the
+//  coupling's trilinear interpolation
+List<FixedList<label, 6>> axisNeighbours(const fvMesh& mesh);
+
 
 class voidFractionModel
 {
