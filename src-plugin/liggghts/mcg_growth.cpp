@@ -77,7 +77,8 @@ void Growth::collect()
     // per grower, what its looks read until the next build: its own contact's stiffness and
     // (relax) its growth per step in contact, from the relaxation time of a same-level
     // partner of its mass (levels, masses and the time step change only with a build)
-    kii_.resize(ng);
+    held_.assign(ng, -1);  // atom indices: valid until the next build
+  kii_.resize(ng);
     rate1_.resize(ng);
     const int *const type = atom->type;
     const int *const level = factor_->level();
@@ -125,28 +126,29 @@ void Growth::select_near()
     p[3] = mcg::near_reach_neighbour(radius[j], rreg_[j], slack_);
     growing_[j] = radius[j] < rreg_[j] * SHRUNK;
   }
-  for (size_t k = 0; k < ng; ++k) grower_[grow_[k]] = 1;
+  // per local grower, its part of the near reach as j is still or grows (near_reach_grower),
+  // read by the pairs in which it is the neighbour; the growers are watched (near_valid)
+  grower_reach_.resize(2 * (size_t)nall);
+  for (size_t k = 0; k < ng; ++k) {
+    const int g = grow_[k];
+    grower_[g] = 1;
+    watched_[g] = 1;
+    grower_reach_[2 * g] = mcg::near_reach_grower(radius[g], rreg_[g], false);
+    grower_reach_[2 * g + 1] = mcg::near_reach_grower(radius[g], rreg_[g], true);
+  }
   near_start_.assign(ng + 1, 0);
   near_.clear();
   {
     const double *const xn = xnear_.data();
     const char *const growing = growing_.data();
-    // grower i's neighbour j is near within mcg::near_reach, the grower's part (a_still or
-    // a_growing, as j grows or not) plus the neighbour's (held beside its position)
-    auto within = [&](const double *pi, double a_still, double a_growing, int j) {
-      const double *const pj = xn + 4 * j;
-      const double reach = (growing[j] ? a_growing : a_still) + pj[3];
-      const double dx = pi[0] - pj[0], dy = pi[1] - pj[1], dz = pi[2] - pj[2];
-      return dx * dx + dy * dy + dz * dz < reach * reach;
-    };
-    auto near_of_grower = [&](int g, int j) {
-      return within(xn + 4 * g, mcg::near_reach_grower(radius[g], rreg_[g], false),
-                    mcg::near_reach_grower(radius[g], rreg_[g], true), j);
-    };
+    const double *const greach = grower_reach_.data();
     // the pair's half list (newton off): each local pair once, local-ghost pairs on both
-    // ranks. The near pairs in list order, then sorted by grower (stable).
-    // Whether j grows is a coin toss along a list: the pairs are written and counted without
-    // a branch (the test is made for every j, its result used only for a grower).
+    // ranks. A pair (i, j) is near for grower i within mcg::near_reach: i's part (as j is still
+    // or grows) plus j's part as a neighbour (held beside its position); and for a grower j
+    // likewise. The near pairs in list order, then sorted by grower (stable).
+    // Whether j grows, or is a grower, is a coin toss along a list: the pairs are written and
+    // counted without a branch (both tests made for every pair, their results used only where
+    // they apply).
     std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
     size_t n = 0;
     const int *const slot = slot_.data();
@@ -159,27 +161,36 @@ void Growth::select_near()
       if (pairs.size() < n + 2 * (size_t)jnum) pairs.resize(std::max(2 * pairs.size(), n + 2 * (size_t)jnum));
       std::pair<int, int> *const out = pairs.data();
       const double *const pi = xn + 4 * i;
+      const double xi0 = pi[0], xi1 = pi[1], xi2 = pi[2], nb_i = pi[3];
+      const int gi = growing[i];  // which of a grower j's two parts applies to i
       if (grower[i]) {
-        watched_[i] = 1;
         const int si = slot[i];
-        const double a_still = mcg::near_reach_grower(radius[i], rreg_[i], false);
-        const double a_growing = mcg::near_reach_grower(radius[i], rreg_[i], true);
+        const double a_still = greach[2 * i], a_growing = greach[2 * i + 1];
         for (int jj = 0; jj < jnum; ++jj) {
           const int j = jlist[jj] & NEIGHMASK;
           watched_[j] = 1;
+          const double *const pj = xn + 4 * j;
+          const double dx = xi0 - pj[0], dy = xi1 - pj[1], dz = xi2 - pj[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double reach_i = mcg::pick(growing[j], a_growing, a_still) + pj[3];
           out[n] = std::make_pair(si, j);
-          n += within(pi, a_still, a_growing, j);
+          n += d2 < reach_i * reach_i;
+          const double reach_j = greach[2 * j + gi] + nb_i;
           out[n] = std::make_pair(slot[j], i);
-          n += grower[j] & near_of_grower(j, i);
+          n += grower[j] & (d2 < reach_j * reach_j);
         }
       } else {
         char any = 0;
         for (int jj = 0; jj < jnum; ++jj) {
           const int j = jlist[jj] & NEIGHMASK;
-          any |= grower[j];
-          watched_[j] |= grower[j];
+          const char gj = grower[j];
+          any |= gj;
+          const double *const pj = xn + 4 * j;
+          const double dx = xi0 - pj[0], dy = xi1 - pj[1], dz = xi2 - pj[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double reach_j = greach[2 * j + gi] + nb_i;
           out[n] = std::make_pair(slot[j], i);
-          n += grower[j] & near_of_grower(j, i);
+          n += gj & (d2 < reach_j * reach_j);
         }
         watched_[i] |= any;
       }
@@ -300,10 +311,33 @@ bool Growth::step(bool *reneighbor)
     if (r >= r_reg) continue;
     const double kii = kii_[k];
     const double rate_step = relax ? since * rate1_[k] : -1.0;
-    mcg::GrowthLimit g(r, r_reg, free_only ? 0.0 : s_.threshold, free_only ? 0.0 : rate_step);
+    const double threshold = free_only ? 0.0 : s_.threshold, rate = free_only ? 0.0 : rate_step;
+    mcg::GrowthLimit g(r, r_reg, threshold, rate);
     const int *const nb = near_.data() + near_start_[k];
     const int nnb = near_start_[k + 1] - near_start_[k];
     const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
+    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
+    const double *h = &hold_[4 * k];
+    const double disp = std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
+    const double budget = h[3] + half_skin - disp - r;
+    // held at its radius at the last look by neighbour j (an overlap of the allowance or
+    // more): while j alone still holds it, it does not grow, whatever the rest of the look
+    // would find; the look stops there (the same radius, spin, work and skin test as the whole
+    // look; only the overlap reported for it is j's)
+    if (held_[k] >= 0) {
+      const int j = held_[k];
+      const double *const xj = xs + 3 * j;
+      const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
+      const double rj = radius[j];
+      g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < rreg_[j] * SHRUNK);
+      if (g.held()) {
+        if (r >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg) skin_used = 1;  // as below, with r_new = r
+        ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
+        continue;
+      }
+      held_[k] = -1;
+      g = mcg::GrowthLimit(r, r_reg, threshold, rate);
+    }
     // a neighbour that i cannot touch even at its regular radius (a growing one: sharing the
     // gap) changes nothing: the larger of the two reaches is tested first, without j's regular
     // radius, and without a branch (the test goes either way about half the time): the
@@ -320,7 +354,8 @@ bool Growth::step(bool *reneighbor)
       cand[nc].d = d2;
       nc += d2 < reach_any * reach_any;
     }
-    // those within the look's reach, compacted in place in list order (cand[].d: the distance)
+    // those within the look's reach, compacted in place in list order (cand[].d: the distance),
+    // again without a branch (j's reach depends on whether it grows: either way in a bed)
     int nr = 0;
     for (int c = 0; c < nc; ++c) {
       const int j = cand[c].j;
@@ -328,13 +363,13 @@ bool Growth::step(bool *reneighbor)
       const double rj = radius[j];
       const bool growing_j = rj < rreg_[j] * SHRUNK;
       const double reach = mcg::look_reach(r, r_reg, rj, growing_j);
-      if (d2 >= reach * reach) continue;
-      const double dist = std::sqrt(d2);
       cand[nr].j = j;
-      cand[nr].d = dist;
-      ++nr;
-      g.neighbour(dist, rj, growing_j);
+      cand[nr].growing = growing_j;
+      cand[nr].d = std::sqrt(d2);
+      cand[nr].rj = rj;
+      nr += d2 < reach * reach;
     }
+    for (int c = 0; c < nr; ++c) g.neighbour(cand[c].d, cand[c].rj, cand[c].growing);
     double delta[3];
     hw_.clear();
     for (int w = pwall_start_[k]; w < pwall_start_[k + 1]; ++w) {
@@ -348,20 +383,16 @@ bool Growth::step(bool *reneighbor)
       g.wall(h);
       if (h < r_reg) hw_.push_back(h);
     }
-    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
-    const double *h = &hold_[4 * k];
-    const double disp = std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
-    const double budget = h[3] + half_skin - disp - r;
     g.cap(budget);
     if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
     if (r_new > r) {
-      // work done on the contacts (a growing neighbour counts its own increment)
+      // work done on the contacts (a growing neighbour counts its own increment); a neighbour
+      // out of contact after the jump adds exactly 0 (it was out of contact before it too)
       for (int c = 0; c < nr; ++c) {
         const int j = cand[c].j;
-        if (r_new + radius[j] > cand[c].d)
-          work += mcg::growth_work(table ? table->kn_current(type[i], type[j], level[i], level[j]) : 0.0, r, r_new,
-                                   radius[j], cand[c].d);
+        work += mcg::growth_work(table ? table->kn_current(type[i], type[j], level[i], level[j]) : 0.0, r, r_new,
+                                 cand[c].rj, cand[c].d);
       }
       for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
@@ -370,6 +401,14 @@ bool Growth::step(bool *reneighbor)
         for (int d = 0; d < 3; ++d) omega[i][d] *= s;
       }
       radius[i] = r_new;
+    } else if (g.held()) {
+      // held by a neighbour (or a wall): the first neighbour that holds it alone is tried first
+      // at the next look
+      for (int c = 0; c < nr; ++c)
+        if (g.bound_of(cand[c].d, cand[c].rj, cand[c].growing) <= r) {
+          held_[k] = cand[c].j;
+          break;
+        }
     }
     // the skin left limited this jump: re-neighbour so that growth can go on
     if (r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg) skin_used = 1;

@@ -15,9 +15,13 @@
    from it at each build and again whenever a grower or a pair-list neighbour of one has moved
    by half the slack. Likewise a look resolves only the primitive walls the grower can reach
    in that time. What a look computes is unchanged: the neighbours and walls left out are
-   exactly ones that it would skip. A look tests the neighbours in two passes: the first,
-   without branches, keeps those within the wider reach (j growing), the second those within
-   j's own reach, with their distances. */
+   exactly ones that it would skip. A look tests the neighbours in two passes, both without
+   branches: the first keeps those within the wider reach (j growing), the second those within
+   j's own reach, with their distances. A grower that a neighbour held at its radius at the
+   last look (an overlap of the allowance or more) is tried against that neighbour first: while
+   it still holds it, the rest of the look cannot make it grow (GrowthLimit::held), and the look
+   stops there. Both leave the run the same bit for bit; only the overlap reported for a grower
+   stopped early is that neighbour's (f_ID[9] is then a lower bound of the largest). */
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
@@ -81,6 +85,7 @@ class Growth : protected Pointers {
   std::vector<int> grow_;                   // local shrunk atoms
   std::vector<int> slot_;                   // per local and ghost atom: its index in grow_, or -1
   std::vector<double> rreg_;                // per local and ghost atom: its regular radius
+  std::vector<int> held_;                   // per grower: the neighbour that held it at its radius at its last look, or -1
   std::vector<double> kii_, rate1_;         // per grower: kn of its own contact; relax growth per step
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
   // near_start_[k + 1])
@@ -96,9 +101,10 @@ class Growth : protected Pointers {
   bool near_ok_;                            // near_ was taken (false until the first collect)
   std::vector<double> hold_;                // x, y, z, r at the last neighbour build
   std::vector<char> grower_;                // select_near's scratch: 1 for a local grower, per local and ghost atom
+  std::vector<double> grower_reach_;        // select_near's scratch: per local grower, its near_reach_grower as j is still, grows
   std::vector<int> pwall_start_, pwall_;     // grower k's primitive walls within reach: pwall_[pwall_start_[k] ..]
   int max_near_ = 0;                        // longest near list
-  struct Cand { int j; double d; };
+  struct Cand { int j; int growing; double d, rj; };
   std::vector<Cand> cand_;                  // a look's candidates, then those within its reach (scratch, max_near_ long)
   std::vector<double> hw_;                  // a look's wall distances within reach (scratch)
   struct TriRef { FixMeshSurface *mesh; int tri; };

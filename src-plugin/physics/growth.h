@@ -28,9 +28,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace mcg {
+
+/* a if c, else b, without a branch: whether a neighbour grows goes either way in a bed, and a
+   mispredicted branch per neighbour costs more than computing both values */
+inline double pick(bool c, double a, double b)
+{
+  std::uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const std::uint64_t m = std::uint64_t(0) - std::uint64_t(c);
+  const std::uint64_t u = (ua & m) | (ub & ~m);
+  double v;
+  std::memcpy(&v, &u, sizeof v);
+  return v;
+}
 
 enum class GrowthRule { Threshold = 0, Relax, Free };
 
@@ -70,15 +85,22 @@ class GrowthLimit {
   {
     const double overlap_now = r_ + rj - dist;
     max_overlap_ = std::max(max_overlap_, overlap_now);
-    if (growing) {
-      const double a = dist - r_ - rj + allow_;  // allowance left to the pair
-      bound_ = std::min(bound_, r_ + 0.5 * a);
-      touch_ = std::min(touch_, r_ + 0.5 * (dist - r_ - rj));
-    } else {
-      bound_ = std::min(bound_, dist - rj + allow_);
-      touch_ = std::min(touch_, dist - rj);
-    }
+    // growing: the pair shares the gap and the allowance left to it (half each); still: i
+    // takes it all. Both computed, one kept (pick)
+    bound_ = std::min(bound_, bound_of(dist, rj, growing));
+    touch_ = std::min(touch_, pick(growing, r_ + 0.5 * (dist - r_ - rj), dist - rj));
   }
+
+  /* the bound that neighbour alone sets (neighbour() takes the smallest) */
+  double bound_of(double dist, double rj, bool growing) const
+  {
+    return pick(growing, r_ + 0.5 * ((dist - r_ - rj) + allow_), (dist - rj) + allow_);
+  }
+
+  /* what was seen already holds the entity at its radius (a contact or wall overlaps it by
+     the allowance or more): it cannot grow this step, whatever else it sees (the bound is a
+     minimum) */
+  bool held() const { return bound_ <= r_; }
 
   /* a wall whose surface is at distance h from the centre */
   void wall(double h)
@@ -115,7 +137,7 @@ class GrowthLimit {
    the whole of it (see neighbour()). Beyond it j changes nothing. */
 inline double look_reach(double r, double r_reg, double rj, bool growing_j)
 {
-  return growing_j ? 2.0 * r_reg - r + rj : r_reg + rj;
+  return pick(growing_j, 2.0 * r_reg - r + rj, r_reg + rj);
 }
 
 /* The near list's distance: a neighbour j beyond it when the list is taken stays beyond the

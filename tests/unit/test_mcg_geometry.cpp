@@ -391,3 +391,54 @@ TEST(Growth, FreeRuleNeverCreatesOverlap)
   f.neighbour(3.0, 1.0, false);
   EXPECT_DOUBLE_EQ(f.radius(), 1.0);
 }
+
+TEST(Growth, HeldByOneNeighbourStaysAtItsRadiusWhateverElseItSees)
+{
+  // a look may stop at the neighbour that held the grower at its last look: when that one
+  // alone holds it (held()), the whole look gives the same radius, bit for bit, under every
+  // rule and with any further neighbours, walls and caps, growing or not
+  std::mt19937 rng(20261221);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int held_cases = 0, grew_cases = 0;
+  for (int n = 0; n < 100000; ++n) {
+    const double r_reg = 0.5 + u(rng), r = r_reg * (0.3 + 0.69 * u(rng));
+    const double thr = n % 3 == 0 ? 0.0 : (n % 3 == 1 ? 0.001 : 0.015);
+    const double rate = n % 4 == 0 ? -1.0 : 1e-4 * u(rng);  // < 0: the threshold rule
+    const double allow = thr * 2.0 * r;
+    // the holding neighbour: overlapping by about the allowance (either side of it)
+    const double rj = 0.4 + 1.2 * u(rng);
+    const bool growing = u(rng) < 0.5;
+    const double dist = r + rj - allow * (0.9 + 0.2 * u(rng)) - (thr == 0.0 ? 1e-3 * u(rng) : 0.0);
+    GrowthLimit one(r, r_reg, thr, rate);
+    one.neighbour(dist, rj, growing);
+    GrowthLimit all(r, r_reg, thr, rate);
+    const int before = n % 5, after = (n / 5) % 5;
+    auto others = [&](GrowthLimit &g, int k) {
+      for (int q = 0; q < k; ++q) g.neighbour(0.5 * (r + rj) + 3.0 * u(rng), 0.3 + u(rng), u(rng) < 0.5);
+    };
+    others(all, before);
+    all.neighbour(dist, rj, growing);
+    others(all, after);
+    if (n % 7 == 0) all.wall(r * (0.5 + u(rng)));
+    if (n % 2 == 0) all.cap(0.1 * r * u(rng));
+    if (one.held()) {
+      ++held_cases;
+      EXPECT_TRUE(all.held());
+      ASSERT_EQ(all.radius(), r) << "n " << n;
+      EXPECT_LE(one.bound_of(dist, rj, growing), r);
+    } else if (all.radius() > r) {
+      ++grew_cases;
+    }
+  }
+  EXPECT_GT(held_cases, 20000);
+  EXPECT_GT(grew_cases, 10000);
+}
+
+TEST(Growth, PickIsTheBranchFreeSelect)
+{
+  EXPECT_EQ(pick(true, 1.25, -3.5), 1.25);
+  EXPECT_EQ(pick(false, 1.25, -3.5), -3.5);
+  EXPECT_TRUE(std::signbit(pick(true, -0.0, 0.0)));
+  EXPECT_FALSE(std::signbit(pick(false, -0.0, 0.0)));
+  EXPECT_TRUE(std::isinf(pick(false, 0.0, HUGE_VAL)));
+}
