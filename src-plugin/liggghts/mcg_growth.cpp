@@ -78,7 +78,7 @@ void Growth::collect()
     // (relax) its growth per step in contact, from the relaxation time of a same-level
     // partner of its mass (levels, masses and the time step change only with a build)
     held_.assign(ng, -1);  // atom indices: valid until the next build
-  kii_.resize(ng);
+    kii_.resize(ng);
     rate1_.resize(ng);
     const int *const type = atom->type;
     const int *const level = factor_->level();
