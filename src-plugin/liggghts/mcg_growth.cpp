@@ -320,6 +320,8 @@ bool Growth::step(bool *reneighbor)
     const double *h = &hold_[4 * k];
     const double disp = std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
     const double budget = h[3] + half_skin - disp - r;
+    // the skin left limited the jump to r_new: re-neighbour so that growth can go on
+    auto skin_stops = [&](double r_new) { return r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg; };
     // held at its radius at the last look by neighbour j (an overlap of the allowance or
     // more): while j alone still holds it, it does not grow, whatever the rest of the look
     // would find; the look stops there (the same radius, spin, work and skin test as the whole
@@ -331,7 +333,7 @@ bool Growth::step(bool *reneighbor)
       const double rj = radius[j];
       g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < rreg_[j] * SHRUNK);
       if (g.held()) {
-        if (r >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg) skin_used = 1;  // as below, with r_new = r
+        if (skin_stops(r)) skin_used = 1;
         ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
         continue;
       }
@@ -410,8 +412,7 @@ bool Growth::step(bool *reneighbor)
           break;
         }
     }
-    // the skin left limited this jump: re-neighbour so that growth can go on
-    if (r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg) skin_used = 1;
+    if (skin_stops(r_new)) skin_used = 1;
     ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
   }
   max_overlap_ratio_ = ratio;
