@@ -66,6 +66,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   tag_floor_(0),
   deleted_by_outlets_(0.0),
   t_run_start_(0.0),
+  growth_builds_(0),
   fix_factor_(NULL),
   levels_(FACTOR_TOL),
   version_(0),
@@ -315,7 +316,10 @@ void FixMcgFactor::end_of_step()
 {
   bool reneighbor = false;
   if (!growth_unit_->step(&reneighbor)) return;
-  if (reneighbor) next_reneighbor = update->ntimestep + 1;
+  if (reneighbor) {
+    next_reneighbor = update->ntimestep + 1;
+    ++growth_builds_;  // the same on every rank (step() decides collectively)
+  }
   comm->forward_comm_fix(this);
 }
 
@@ -341,6 +345,7 @@ void FixMcgFactor::setup(int)
   restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
+  growth_builds_ = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -440,9 +445,10 @@ void FixMcgFactor::post_run()
     char line[500];
     snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
              "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
-             "coarsenings so far",
+             "coarsenings so far; growth asked for %ld neighbour builds in this run",
              id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
-             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
+             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_,
+             (long)growth_builds_);
     mcg_log_line(screen, logfile, line);
   }
 }

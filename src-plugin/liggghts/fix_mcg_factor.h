@@ -140,6 +140,7 @@ class FixMcgFactor : public Fix {
   std::vector<std::pair<std::string, std::vector<int>>> restart_marks_;
   void restore_marks();
   double t_run_start_;  // wall time at the run's start
+  bigint growth_builds_;  // neighbour builds growth asked for in this run (it ran into the skin)
 
   class FixPropertyAtom *fix_factor_;
   std::vector<std::string> extensive_;  // IDs declared extensive ('extensive')

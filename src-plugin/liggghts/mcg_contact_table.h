@@ -117,6 +117,14 @@ class ContactTable : protected Pointers {
   }
 
   mcg::Scaling scaling() const { return scaling_; }
+  int version() const { return version_; }  // the levels' version the table was built for
+
+  /* kn_current split for loops over one entity's contacts: kn_current(it, jt, a, b) is
+     kn_at(row(it, a) + column(jt, b)), the row once per entity, the column once per atom
+     (both valid until the table is built again: version()) */
+  inline int row(int itype, int a) const { return ((fix_ ? a : 0) * nlev_ * nt1_ + itype) * nt1_; }
+  inline int column(int jtype, int b) const { return (fix_ ? b : 0) * nt1_ * nt1_ + jtype; }
+  inline double kn_at(int k) const { return tab_[k].kn; }
 
   /* normal stiffness of a contact of types (itype, jtype) between factor levels a and b */
   double kn_levels(int itype, int jtype, int a, int b)

@@ -54,6 +54,12 @@ void Growth::collect()
   const double t0 = MPI_Wtime();
   const int nlocal = atom->nlocal;
   const double *const radius = atom->radius;
+  // the growers held at their last look, by the IDs of grower and neighbour (the build has
+  // renumbered the atoms): each is tried against the same neighbour first at its next look
+  carry_.clear();
+  for (size_t k = 0; k < held_.size(); ++k)
+    if (held_[k] >= 0) carry_.push_back(held_tags_[k]);
+  held_.clear();
   grow_.clear();
   for (int i = 0; i < nlocal; ++i)
     if (radius[i] < factor_->regular_radius(i) * SHRUNK) grow_.push_back(i);
@@ -74,10 +80,12 @@ void Growth::collect()
     const int nall = nlocal + atom->nghost;
     rreg_.resize(nall);
     for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
+    contact_keys();
     // per grower, what its looks read until the next build: its own contact's stiffness and
     // (relax) its growth per step in contact, from the relaxation time of a same-level
     // partner of its mass (levels, masses and the time step change only with a build)
     held_.assign(ng, -1);  // atom indices: valid until the next build
+    held_tags_.resize(ng);
     kii_.resize(ng);
     rate1_.resize(ng);
     const int *const type = atom->type;
@@ -91,9 +99,23 @@ void Growth::collect()
       const double tc = kii_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / kii_[k]) : 0.0;
       rate1_[k] = mcg::relax_rate(s_.rate, rreg_[i], update->dt, tc);
     }
+    // the held ones carried over: any image of the neighbour will do (a look stops at it only
+    // while it holds the grower, and the whole look would then stop the grower too)
+    if (atom->map_style) {
+      for (const std::pair<int, int> &p : carry_) {
+        if (p.first <= 0 || p.first > atom->map_tag_max || p.second <= 0 || p.second > atom->map_tag_max) continue;
+        const int i = atom->map(p.first);
+        if (i < 0 || i >= nlocal || slot_[i] < 0) continue;
+        const int j = atom->map(p.second);
+        if (j < 0 || j == i) continue;
+        held_[slot_[i]] = j;
+        held_tags_[slot_[i]] = p;
+      }
+    }
     // the near lists leave a quarter of the skin for motion: they hold until some atom has
     // moved by an eighth of it, a quarter of what a neighbour build allows
     slack_ = 0.25 * neighbor->skin;
+    gather_pairs();
     select_near();
   }
   const double dt_collect = MPI_Wtime() - t0;
@@ -101,24 +123,99 @@ void Growth::collect()
   t_collect_ += dt_collect;
 }
 
-/* grower i's neighbour j (local or ghost, from the pair list) is near when it may come within
-   the look's reach before some atom has moved by slack/2 (mcg::near_reach); only where some
-   entity grows */
-void Growth::select_near()
+/* where the pair model's table keeps each contact's stiffness: a row per grower, a column per
+   local and ghost atom (types and levels change only with a build; the table is built again
+   when a level appears) */
+void Growth::contact_keys()
+{
+  ContactTable *const t = factor_->pair_table();
+  if (!t) return;
+  t->refresh();
+  const int nall = atom->nlocal + atom->nghost;
+  const int *const type = atom->type;
+  const int *const level = factor_->level();
+  kcol_.resize(nall);
+  for (int j = 0; j < nall; ++j) kcol_[j] = t->column(type[j], level[j]);
+  krow_.resize(grow_.size());
+  for (size_t k = 0; k < grow_.size(); ++k) krow_[k] = t->row(type[grow_[k]], level[grow_[k]]);
+  kversion_ = t->version();
+}
+
+/* after a neighbour build: every grower's pair-list neighbours (local or ghost), from both
+   halves of the pair's list, in list order and then sorted by grower (stable); the near lists
+   are taken from these until the next build (a near list is part of the pair list), and the
+   atoms whose motion can change one are these and the growers (near_valid) */
+void Growth::gather_pairs()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const size_t ng = grow_.size();
+  grower_.assign(nall, 0);
+  watched_.assign(nall, 0);
+  for (size_t k = 0; k < ng; ++k) grower_[grow_[k]] = watched_[grow_[k]] = 1;
+  // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks.
+  // A pair (i, j) is grower i's and, where j is a local grower too, j's; whether j is a
+  // grower is a coin toss along a list: the pairs are written and counted without a branch
+  std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
+  size_t n = 0;
+  const int *const slot = slot_.data();
+  const char *const grower = grower_.data();
+  char *const watched = watched_.data();
+  NeighList *list = force->pair->list;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *const jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    if (pairs.size() < n + 2 * (size_t)jnum) pairs.resize(std::max(2 * pairs.size(), n + 2 * (size_t)jnum));
+    std::pair<int, int> *const out = pairs.data();
+    if (grower[i]) {
+      const int si = slot[i];
+      for (int jj = 0; jj < jnum; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        watched[j] = 1;
+        out[n++] = std::make_pair(si, j);
+        out[n] = std::make_pair(slot[j], i);
+        n += grower[j];
+      }
+    } else {
+      char any = 0;
+      for (int jj = 0; jj < jnum; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const char gj = grower[j];
+        any |= gj;
+        out[n] = std::make_pair(slot[j], i);
+        n += gj;
+      }
+      watched[i] |= any;
+    }
+  }
+  watch_.clear();
+  for (int j = 0; j < nall; ++j)
+    if (watched[j]) watch_.push_back(j);
+  // (pairs_ keeps its length between builds: the first n entries are this one's)
+  pair_start_.assign(ng + 1, 0);
+  for (size_t q = 0; q < n; ++q) ++pair_start_[pairs[q].first + 1];
+  for (size_t k = 0; k < ng; ++k) pair_start_[k + 1] += pair_start_[k];
+  pair_nb_.resize(n);
+  fill_.assign(pair_start_.begin(), pair_start_.end() - 1);
+  for (size_t q = 0; q < n; ++q) pair_nb_[fill_[pairs[q].first]++] = pairs[q].second;
+  xnear_.resize(4 * (size_t)nall);
+  growing_.resize(nall);
+  grower_reach_.resize(2 * (size_t)nall);
+}
+
+/* grower i's pair-list neighbour j is near when it may come within the look's reach before
+   some atom has moved by slack/2 (mcg::near_reach); only where some entity grows. Reads and
+   refreshes only the atoms gather_pairs watches: a selection between two builds costs the
+   growers' share of the pair list, not the whole list */
+void Growth::select_near()
+{
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
   const double *const radius = atom->radius;
   const size_t ng = grow_.size();
-  // per local and ghost atom, side by side: its position (held for near_valid) and the part of
-  // the near reach it brings as a neighbour, max(r_j, r_reg_j) + slack; a byte each for
-  // "grows" (its grower's part of the reach is then 2 r_reg - r instead of r_reg) and "is a
-  // local grower" (a ghost grows on its own rank)
-  xnear_.resize(4 * (size_t)nall);
-  growing_.resize(nall);
-  grower_.assign(nall, 0);
-  watched_.assign(nall, 0);
-  for (int j = 0; j < nall; ++j) {
+  // per watched atom, side by side: its position (held for near_valid) and the part of the near
+  // reach it brings as a neighbour, max(r_j, r_reg_j) + slack; a byte for "grows" (its
+  // grower's part of the reach is then 2 r_reg - r instead of r_reg)
+  for (const int j : watch_) {
     double *const p = &xnear_[4 * (size_t)j];
     p[0] = xs[3 * j];
     p[1] = xs[3 * j + 1];
@@ -126,87 +223,38 @@ void Growth::select_near()
     p[3] = mcg::near_reach_neighbour(radius[j], rreg_[j], slack_);
     growing_[j] = radius[j] < rreg_[j] * SHRUNK;
   }
-  // per local grower, its part of the near reach as j is still or grows (near_reach_grower),
-  // read by the pairs in which it is the neighbour; the growers are watched (near_valid)
-  grower_reach_.resize(2 * (size_t)nall);
+  // per local grower, its part of the near reach as j is still or grows (near_reach_grower)
   for (size_t k = 0; k < ng; ++k) {
     const int g = grow_[k];
-    grower_[g] = 1;
-    watched_[g] = 1;
     grower_reach_[2 * g] = mcg::near_reach_grower(radius[g], rreg_[g], false);
     grower_reach_[2 * g + 1] = mcg::near_reach_grower(radius[g], rreg_[g], true);
   }
+  // the near neighbours in the order of the growers' pair-list neighbours, written and counted
+  // without a branch (whether j grows, and whether it is near, go either way along a list)
+  const double *const xn = xnear_.data();
+  const char *const growing = growing_.data();
+  const double *const greach = grower_reach_.data();
   near_start_.assign(ng + 1, 0);
-  near_.clear();
-  {
-    const double *const xn = xnear_.data();
-    const char *const growing = growing_.data();
-    const double *const greach = grower_reach_.data();
-    // the pair's half list (newton off): each local pair once, local-ghost pairs on both
-    // ranks. A pair (i, j) is near for grower i within mcg::near_reach: i's part (as j is still
-    // or grows) plus j's part as a neighbour (held beside its position); and for a grower j
-    // likewise. The near pairs in list order, then sorted by grower (stable).
-    // Whether j grows, or is a grower, is a coin toss along a list: the pairs are written and
-    // counted without a branch (both tests made for every pair, their results used only where
-    // they apply).
-    std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
-    size_t n = 0;
-    const int *const slot = slot_.data();
-    const char *const grower = grower_.data();
-    NeighList *list = force->pair->list;
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
-      const int *const jlist = list->firstneigh[i];
-      const int jnum = list->numneigh[i];
-      if (pairs.size() < n + 2 * (size_t)jnum) pairs.resize(std::max(2 * pairs.size(), n + 2 * (size_t)jnum));
-      std::pair<int, int> *const out = pairs.data();
-      const double *const pi = xn + 4 * i;
-      const double xi0 = pi[0], xi1 = pi[1], xi2 = pi[2], nb_i = pi[3];
-      const int gi = growing[i];  // which of a grower j's two parts applies to i
-      if (grower[i]) {
-        const int si = slot[i];
-        const double a_still = greach[2 * i], a_growing = greach[2 * i + 1];
-        for (int jj = 0; jj < jnum; ++jj) {
-          const int j = jlist[jj] & NEIGHMASK;
-          watched_[j] = 1;
-          const double *const pj = xn + 4 * j;
-          const double dx = xi0 - pj[0], dy = xi1 - pj[1], dz = xi2 - pj[2];
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          const double reach_i = mcg::pick(growing[j], a_growing, a_still) + pj[3];
-          out[n] = std::make_pair(si, j);
-          n += d2 < reach_i * reach_i;
-          const double reach_j = greach[2 * j + gi] + nb_i;
-          out[n] = std::make_pair(slot[j], i);
-          n += grower[j] & (d2 < reach_j * reach_j);
-        }
-      } else {
-        char any = 0;
-        for (int jj = 0; jj < jnum; ++jj) {
-          const int j = jlist[jj] & NEIGHMASK;
-          const char gj = grower[j];
-          any |= gj;
-          const double *const pj = xn + 4 * j;
-          const double dx = xi0 - pj[0], dy = xi1 - pj[1], dz = xi2 - pj[2];
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          const double reach_j = greach[2 * j + gi] + nb_i;
-          out[n] = std::make_pair(slot[j], i);
-          n += gj & (d2 < reach_j * reach_j);
-        }
-        watched_[i] |= any;
-      }
+  near_.resize(pair_nb_.size());
+  int *const out = near_.data();
+  int n = 0;
+  for (size_t k = 0; k < ng; ++k) {
+    const int g = grow_[k];
+    const double *const pg = xn + 4 * g;
+    const double xg0 = pg[0], xg1 = pg[1], xg2 = pg[2];
+    const double *const reach_g = greach + 2 * g;
+    for (int q = pair_start_[k]; q < pair_start_[k + 1]; ++q) {
+      const int j = pair_nb_[q];
+      const double *const pj = xn + 4 * j;
+      const double dx = xg0 - pj[0], dy = xg1 - pj[1], dz = xg2 - pj[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const double reach = reach_g[(int)growing[j]] + pj[3];
+      out[n] = j;
+      n += d2 < reach * reach;
     }
-    // the atoms whose motion can change a near list until the next build: the growers and
-    // their pair-list neighbours (a near list is part of the pair list)
-    watch_.clear();
-    for (int j = 0; j < nall; ++j)
-      if (watched_[j]) watch_.push_back(j);
-    // (pairs_ keeps its length between selections: the first n entries are this one's)
-    for (size_t q = 0; q < n; ++q) ++near_start_[pairs[q].first + 1];
-    for (size_t k = 0; k < ng; ++k) near_start_[k + 1] += near_start_[k];
-    near_.resize(n);
-    fill_.assign(near_start_.begin(), near_start_.end() - 1);
-    for (size_t q = 0; q < n; ++q) near_[fill_[pairs[q].first]++] = pairs[q].second;
+    near_start_[k + 1] = n;
   }
+  near_.resize(n);
   // the primitive walls each grower may reach before the near lists are taken again: a plane's
   // or a cylinder's distance changes by at most the grower's displacement (< slack/2), and a
   // wall at h >= r_reg changes nothing in a look (GrowthLimit::wall, the work tally)
@@ -294,17 +342,19 @@ bool Growth::step(bool *reneighbor)
   double **const x = atom->x;
   double **const omega = atom->omega;
   double *const radius = atom->radius;
-  const int *const type = atom->type;
-  const int *const level = factor_->level();
   const double half_skin = 0.5 * neighbor->skin;
   const bool relax = s_.rule == mcg::GrowthRule::Relax;
   ContactTable *const table = factor_->pair_table();
-  if (table) table->refresh();
+  if (table) {
+    table->refresh();
+    if (table->version() != kversion_) contact_keys();
+  }
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
   double ratio = 0.0, work = 0.0;
-  // the atoms' coordinates are one contiguous array (LAMMPS' 2-d arrays): xs + 3 j is x[j]
+  // the atoms' coordinates and spins are contiguous arrays (LAMMPS' 2-d arrays): xs + 3 j is x[j]
   // without the load of the row pointer
   const double *const xs = x ? x[0] : nullptr;
+  double *const os = omega ? omega[0] : nullptr;
   for (size_t k = 0; k < grow_.size(); ++k) {
     const int i = grow_[k];
     const double r = radius[i], r_reg = rreg_[i];
@@ -391,16 +441,14 @@ bool Growth::step(bool *reneighbor)
     if (r_new > r) {
       // work done on the contacts (a growing neighbour counts its own increment); a neighbour
       // out of contact after the jump adds exactly 0 (it was out of contact before it too)
-      for (int c = 0; c < nr; ++c) {
-        const int j = cand[c].j;
-        work += mcg::growth_work(table ? table->kn_current(type[i], type[j], level[i], level[j]) : 0.0, r, r_new,
-                                 cand[c].rj, cand[c].d);
-      }
+      const int krow = table ? krow_[k] : 0;
+      for (int c = 0; c < nr; ++c)
+        work += mcg::growth_work(table ? table->kn_at(krow + kcol_[cand[c].j]) : 0.0, r, r_new, cand[c].rj, cand[c].d);
       for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
       if (s_.keep_spin) {
         const double s = mcg::spin_scale(r, r_new);
-        for (int d = 0; d < 3; ++d) omega[i][d] *= s;
+        for (int d = 0; d < 3; ++d) os[3 * i + d] *= s;
       }
       radius[i] = r_new;
     } else if (g.held()) {
@@ -409,6 +457,7 @@ bool Growth::step(bool *reneighbor)
       for (int c = 0; c < nr; ++c)
         if (g.bound_of(cand[c].d, cand[c].rj, cand[c].growing) <= r) {
           held_[k] = cand[c].j;
+          held_tags_[k] = std::make_pair(atom->tag[i], atom->tag[cand[c].j]);
           break;
         }
     }

@@ -11,17 +11,20 @@
    A look visits only each grower's near neighbours: those that may come within its reach
    (its regular radius plus theirs, see step()) before some atom has moved by half a slack
    distance (a quarter of the skin). The pair list holds all within the skin, which the largest
-   grains set, so for a fine grower it holds several times as many; the near lists are taken
-   from it at each build and again whenever a grower or a pair-list neighbour of one has moved
-   by half the slack. Likewise a look resolves only the primitive walls the grower can reach
-   in that time. What a look computes is unchanged: the neighbours and walls left out are
-   exactly ones that it would skip. A look tests the neighbours in two passes, both without
-   branches: the first keeps those within the wider reach (j growing), the second those within
-   j's own reach, with their distances. A grower that a neighbour held at its radius at the
-   last look (an overlap of the allowance or more) is tried against that neighbour first: while
-   it still holds it, the rest of the look cannot make it grow (GrowthLimit::held), and the look
-   stops there. Both leave the run the same bit for bit; only the overlap reported for a grower
-   stopped early is that neighbour's (f_ID[9] is then a lower bound of the largest). */
+   grains set, so for a fine grower it holds several times as many. Each build gathers every
+   grower's pair-list neighbours once (gather_pairs); the near lists are taken from those at
+   the build and again whenever a grower or a pair-list neighbour of one has moved by half the
+   slack (select_near: the growers' share of the pair list, not the whole list). Likewise a
+   look resolves only the primitive walls the grower can reach in that time. What a look
+   computes is unchanged: the neighbours and walls left out are exactly ones that it would
+   skip. A look tests the neighbours in two passes, both without branches: the first keeps
+   those within the wider reach (j growing), the second those within j's own reach, with their
+   distances. A grower that a neighbour held at its radius at the last look (an overlap of the
+   allowance or more) is tried against that neighbour first: while it still holds it, the rest
+   of the look cannot make it grow (GrowthLimit::held), and the look stops there; the pair is
+   kept over a neighbour build by the two atoms' IDs. All of this leaves the run the same bit
+   for bit; only the overlap reported for a grower stopped early is that neighbour's (f_ID[9]
+   is then a lower bound of the largest). */
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
@@ -74,33 +77,42 @@ class Growth : protected Pointers {
 
  private:
   void collect_wall_neighbours();
+  void contact_keys();
   double kn(int itype, int jtype, int li, int lj) const;
 
   FixMcgFactor *factor_;
   Settings s_;
   bigint ngrow_global_;
-  void select_near();  // the near lists from the pair list, and the positions they hold for
+  void gather_pairs();  // after a build: each grower's pair-list neighbours (pair_start_, pair_nb_)
+  void select_near();   // the near lists from those, and the positions they hold for near_valid
   bool near_valid() const;
 
   std::vector<int> grow_;                   // local shrunk atoms
   std::vector<int> slot_;                   // per local and ghost atom: its index in grow_, or -1
   std::vector<double> rreg_;                // per local and ghost atom: its regular radius
   std::vector<int> held_;                   // per grower: the neighbour that held it at its radius at its last look, or -1
+  std::vector<std::pair<int, int> > held_tags_;  // per grower: (its ID, that neighbour's ID) where held_ >= 0
+  std::vector<std::pair<int, int> > carry_;      // collect's scratch: those pairs from before the build
   std::vector<double> kii_, rate1_;         // per grower: kn of its own contact; relax growth per step
+  std::vector<int> krow_, kcol_;            // per grower, per local and ghost atom: the pair table's row, column
+  int kversion_ = -2;                       // the table's version they were taken for
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
   // near_start_[k + 1])
   std::vector<int> near_start_, near_;
-  std::vector<std::pair<int, int> > pairs_;  // select_near's scratch: (grower slot, neighbour)
-  std::vector<int> fill_;                   // select_near's scratch
-  std::vector<double> xnear_;               // x, y, z of every local and ghost atom when near_ was taken, and
+  // grower k's pair-list neighbours (local + ghost) in pair_nb_[pair_start_[k] .. pair_start_[k + 1]],
+  // in the pair list's order, until the next build: the near lists are taken from these
+  std::vector<int> pair_start_, pair_nb_;
+  std::vector<std::pair<int, int> > pairs_;  // gather_pairs' scratch: (grower slot, neighbour)
+  std::vector<int> fill_;                   // gather_pairs' scratch
+  std::vector<double> xnear_;               // x, y, z of every watched atom when near_ was taken, and
                                             // its part of the near reach, max(r, r_reg) + slack (stride 4)
-  std::vector<char> watched_;               // select_near's scratch: 1 for a grower or a pair-list neighbour of one
+  std::vector<char> watched_;               // gather_pairs' scratch: 1 for a grower or a pair-list neighbour of one
   std::vector<int> watch_;                  // those atoms: near_valid checks their motion only
-  std::vector<char> growing_;               // select_near's scratch: 1 for a shrunk atom, per local and ghost atom
+  std::vector<char> growing_;               // select_near's scratch: 1 for a shrunk atom, per watched atom
   double slack_;                            // distance the near lists leave for motion (0: off)
   bool near_ok_;                            // near_ was taken (false until the first collect)
   std::vector<double> hold_;                // x, y, z, r at the last neighbour build
-  std::vector<char> grower_;                // select_near's scratch: 1 for a local grower, per local and ghost atom
+  std::vector<char> grower_;                // gather_pairs' scratch: 1 for a local grower, per local and ghost atom
   std::vector<double> grower_reach_;        // select_near's scratch: per local grower, its near_reach_grower as j is still, grows
   std::vector<int> pwall_start_, pwall_;     // grower k's primitive walls within reach: pwall_[pwall_start_[k] ..]
   int max_near_ = 0;                        // longest near list
