@@ -67,6 +67,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   deleted_by_outlets_(0.0),
   t_run_start_(0.0),
   growth_builds_(0),
+  moved_builds_(0),
   fix_factor_(NULL),
   levels_(FACTOR_TOL),
   version_(0),
@@ -239,7 +240,7 @@ double *FixMcgFactor::factor() const { return fix_factor_->vector_atom; }
 int FixMcgFactor::setmask()
 {
   int mask = PRE_NEIGHBOR | PRE_EXCHANGE;
-  if (growth_ > 0.0) mask |= PRE_FORCE | END_OF_STEP;
+  if (growth_ > 0.0) mask |= PRE_FORCE | POST_INTEGRATE | END_OF_STEP;
   return mask;
 }
 
@@ -312,6 +313,18 @@ void FixMcgFactor::pre_force(int)
   if (neighbor->ago == 0) growth_unit_->collect();
 }
 
+/* after the move, before LIGGGHTS decides on a build: a grower's lists hold while its growth
+   plus displacement since the build stays within half the skin (a look caps its growth there,
+   but it moves on between looks); past it, the lists are built at this step */
+void FixMcgFactor::post_integrate()
+{
+  if (growth_unit_->past_skin()) {
+    next_reneighbor = update->ntimestep;
+    ++growth_builds_;
+    ++moved_builds_;
+  }
+}
+
 void FixMcgFactor::end_of_step()
 {
   bool reneighbor = false;
@@ -345,7 +358,7 @@ void FixMcgFactor::setup(int)
   restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
-  growth_builds_ = 0;
+  growth_builds_ = moved_builds_ = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -445,10 +458,10 @@ void FixMcgFactor::post_run()
     char line[500];
     snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
              "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
-             "coarsenings so far; growth asked for %ld neighbour builds in this run",
+             "coarsenings so far; growth asked for %ld neighbour builds in this run (%ld for growers moved past their skin)",
              id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
              100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_,
-             (long)growth_builds_);
+             (long)growth_builds_, (long)moved_builds_);
     mcg_log_line(screen, logfile, line);
   }
 }

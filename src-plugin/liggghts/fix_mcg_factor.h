@@ -50,6 +50,7 @@ class FixMcgFactor : public Fix {
   void pre_neighbor();
   void setup_pre_force(int);
   void pre_force(int);
+  void post_integrate();
   void end_of_step();
   void pre_exchange();
   void post_run();
@@ -141,6 +142,7 @@ class FixMcgFactor : public Fix {
   void restore_marks();
   double t_run_start_;  // wall time at the run's start
   bigint growth_builds_;  // neighbour builds growth asked for in this run (it ran into the skin)
+  bigint moved_builds_;   // of which because a grower had moved past its skin since a look
 
   class FixPropertyAtom *fix_factor_;
   std::vector<std::string> extensive_;  // IDs declared extensive ('extensive')

@@ -319,6 +319,29 @@ void Growth::collect_wall_neighbours()
   }
 }
 
+bool Growth::past_skin()
+{
+  if (ngrow_global_ == 0) return false;
+  const double t0 = MPI_Wtime();
+  int mine = 0;
+  const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
+  const double *const radius = atom->radius;
+  const double half_skin = 0.5 * neighbor->skin;
+  for (size_t k = 0; k < grow_.size() && !mine; ++k) {
+    const int i = grow_[k];
+    const double *const h = &hold_[4 * k];
+    // what growth has left of half the skin, with a margin for the rounding of a look that
+    // grew a grower to exactly its budget
+    const double left = h[3] + half_skin - radius[i] + 1e-9 * half_skin;
+    const double dx = xs[3 * i] - h[0], dy = xs[3 * i + 1] - h[1], dz = xs[3 * i + 2] - h[2];
+    mine = left <= 0.0 || dx * dx + dy * dy + dz * dz > left * left;
+  }
+  int any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  t_ += MPI_Wtime() - t0;
+  return any != 0;
+}
+
 /* each shrunk entity grows as far as the rule, the overlap cap and the skin allow */
 bool Growth::step(bool *reneighbor)
 {

@@ -6,7 +6,8 @@
    far as the chosen rule allows, keeps its angular momentum (I omega) while the radius
    changes, and adds up the elastic energy the growth put into the contacts (the work done
    by growth, J). The owning fix sends the ghosts the new radii and forces a re-neighbouring
-   when growth used up the skin.
+   when growth used up the skin, or when a grower has since moved past it (past_skin(), after
+   every move: LIGGGHTS' own check sees the displacement only).
 
    A look visits only each grower's near neighbours: those that may come within its reach
    (its regular radius plus theirs, see step()) before some atom has moved by half a slack
@@ -66,6 +67,9 @@ class Growth : protected Pointers {
   /* one growth step of every local grower; returns true when some rank grew (collective:
      then the ghosts need the new radii); asks for a re-neighbouring through *reneighbor */
   bool step(bool *reneighbor);
+  /* some grower (on any rank) has grown and moved by more than half the skin since the last
+     neighbour build, its lists no longer safe (collective; only while something grows) */
+  bool past_skin();
 
   bigint growers_global() const { return ngrow_global_; }
   double max_overlap_ratio() const { return max_overlap_ratio_; }
