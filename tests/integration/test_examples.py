@@ -72,11 +72,15 @@ class ConicalHopper(unittest.TestCase):
         self.assertGreater(len(tube), 10)
         self.assertEqual(set(a["f_cgFactor"] for a in tube), {2.0})
         # mass balance: the mass at the opening = the mass left (every entity has its full
-        # mass l^3 m_p, shrunk or not) + the mass counted through the outlet
+        # mass l^3 m_p, shrunk or not) + the mass counted through the outlet. An entity that
+        # has crossed the outlet plane is counted at once and deleted at the next neighbour
+        # build: one still below the plane in the last snapshot is in the count, not left
         mp = 2500 * math.pi / 6 * 160e-6 ** 3
         m0 = [float(l.split()[3]) for l in text.splitlines() if l.startswith("MCG opening with")]
         self.assertEqual(len(m0), 1)
-        m_left = sum(a["f_cgFactor"] ** 3 for a in atoms) * mp
+        z_out = [float(l.split()[3]) for l in open(os.path.join(out, "outlet.stl")) if l.strip().startswith("vertex")]
+        self.assertLess(max(z_out) - min(z_out), 1e-12, "the outlet is a plane")
+        m_left = sum(a["f_cgFactor"] ** 3 for a in atoms if a["z"] >= z_out[0]) * mp
         self.assertAlmostEqual(rows[-1][0], 0.06, places=6)
         self.assertLess(abs(m0[0] * mp - m_left - rows[-1][1]), 1e-9 * m0[0] * mp)
 
