@@ -64,10 +64,12 @@ mcg_integration_test(mcg.inherit_extensive test_inherit Extensive)
 mcg_integration_test(mcg.inherit_bookkeeping test_inherit Bookkeeping)
 mcg_integration_test(mcg.inherit_bad_input test_inherit BadInput)
 mcg_integration_test(factor.lost test_factor Lost)
-# level transitions: refinement and bundling in empty space keep the bed at rest, spin rules
+# level transitions: refinement and bundling in empty space keep the bed at rest, spin rules,
+# growth never outruns the neighbour lists
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
 mcg_integration_test(transitions.growth_rate test_transitions GrowthRate)
+mcg_integration_test(transitions.past_skin test_transitions GrowthPastSkin)
 # flow-adaptive MCG: levels from the resolution number, hysteresis, zones keep priority
 mcg_integration_test(adapt.levels test_adapt Adapt)
 mcg_integration_test(adapt.bad_input test_adapt AdaptBadInput)
@@ -94,7 +96,7 @@ set_tests_properties(example.rectangular_hopper PROPERTIES COST 200)
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
 set_tests_properties(balance.gas balance.discharge factor.insertion
-                     mcg.restart_discharge mcg.fuzz adapt.levels PROPERTIES PROCESSORS 2)
+                     mcg.restart_discharge mcg.fuzz adapt.levels transitions.past_skin PROPERTIES PROCESSORS 2)
 set_tests_properties(mcg.pairing mcg.conservation PROPERTIES PROCESSORS 3)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)

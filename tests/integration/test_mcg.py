@@ -14,7 +14,7 @@ MP = RHO * math.pi / 6 * DP ** 3  # primary particle mass
 
 
 def base(lx=0.012, ly=0.012, lz=0.03, boundary="p p f", law="l2", growth=0.015, mu=0.5, gravity=True,
-         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1, rule=None, rate=None):
+         floor=True, lid=False, dt=3e-6, skin=0.0003, mesh_floor=False, growth_steps=1, rule=None, rate=None, extra=""):
     s = """atom_style    granular
 atom_modify   map array
 boundary      {boundary}
@@ -29,7 +29,7 @@ fix  m1 all property/global kn peratomtypepair 2 {kn} {kn} {kn} {kn}
 fix  m2 all property/global kt peratomtypepair 2 {kn} {kn} {kn} {kn}
 fix  m3 all property/global coefficientRestitution peratomtypepair 2 0.9 0.9 0.9 0.9
 fix  m4 all property/global coefficientFriction peratomtypepair 2 {mu} {mu} {mu} {mu}
-fix  cg all mcg/factor dp {dp} growth {growth} growth_steps {gs}{rule} lost error
+fix  cg all mcg/factor dp {dp} growth {growth} growth_steps {gs}{rule}{extra} lost error
 pair_style  gran model hooke/cg tangential history/cg scaling {law}
 pair_coeff  * *
 timestep    {dt}
@@ -44,7 +44,8 @@ variable pz equal mass(all)*vcm(all,z)
 thermo_style custom step atoms ke c_rke v_etot
 thermo 10000
 """.format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps,
-           rule=(" growth_rule %s" % rule if rule else "") + (" growth_rate %s" % rate if rate else ""))
+           rule=(" growth_rule %s" % rule if rule else "") + (" growth_rate %s" % rate if rate else ""),
+           extra=(" " + extra if extra else ""))
     wall = "model hooke/cg tangential history/cg"
     if floor and not mesh_floor:
         s += "fix floor all wall/gran %s primitive type 2 zplane 0.0 scaling %s\n" % (wall, law)

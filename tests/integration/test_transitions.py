@@ -148,9 +148,6 @@ run 3000
         self.assertEqual(max(r[1] for r in born), 0.0)
 
 
-if __name__ == "__main__":
-    unittest.main()
-
 
 class GrowthRate(unittest.TestCase):
     """The relax rule grows a grower in contact at its stated rate, f x d_regular per collision
@@ -187,3 +184,82 @@ class GrowthRate(unittest.TestCase):
             with self.subTest(neighbour=name):
                 slope = self.radius_slope(neigh)
                 self.assertAlmostEqual(slope / expected, 1.0, delta=0.03)
+
+
+class GrowthPastSkin(unittest.TestCase):
+    """A grower's pair list holds while its growth plus its displacement since the last build
+    stays within half the skin. A look caps its growth there, but the grower moves on until its
+    next look: after every move fix mcg/factor checks each grower and has the lists built where
+    one has gone past. The scene makes that window wide: a pair bundled into a grain of factor
+    cbrt(2), born shrunk, that grows by half the skin at each look and looks only at the builds
+    (growth_every 1000), flying at V toward a grain of factor 1 flying at V toward it, which is
+    outside the grower's list at the builds. Without the check (the code before it), the
+    grower kept its radius past the budget for as long as both moved toward each other; at
+    initial gaps of 0.03 and 0.04 mm the two then overlapped unseen, to 18 and 10 um (8 and
+    4 x the collision's peak), and flew apart with 35 and 10 x the kinetic energy they came
+    with, for both rules and at two ranks."""
+
+    V, SKIN, THR = 0.05, 5e-5, 0.001
+
+    def scene(self, rule, gap, y0=0.01, procs=None):
+        xm = 0.5 * (0.0095 + 0.0105 + 1e-5)  # the merged grain's centre
+        rf = 0.5 * DP * 2 ** (1 / 3.0)         # and its regular radius
+        s = base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", growth=self.THR, gravity=False, floor=False, rule=rule,
+                 skin=self.SKIN, extra="growth_every 1000 growth_reneighbor 1000")
+        if procs:
+            s = s.replace("region        domain", "processors %s\nregion        domain" % procs, 1)
+        s += single(1, 0.0095, y0, 0.01, DP, vy=self.V) + single(2, 0.0105 + 1e-5, y0, 0.01, DP, vy=self.V)
+        s += single(3, xm, y0 + rf + 0.5 * DP + gap, 0.01, DP, vy=-self.V)
+        # the merged grain is the only atom of more than 1.5 primary masses: its surface gap to
+        # atom 3 from the two centres
+        s += """run 1
+variable big atom mass>{m}
+variable rb atom r*v_big
+variable xb atom x*v_big
+variable yb atom y*v_big
+compute mg all reduce max v_rb v_xb v_yb
+variable ov equal c_mg[1]+{r3}-sqrt((x[3]-c_mg[2])^2+(y[3]-c_mg[3])^2)
+region zone block 0.008 0.0113 {ylo} {yhi} INF INF units box
+fix coa all mcg/coarsen region zone target $(2^(1/3)) every 10
+fix track all ave/time 1 1 1 v_ov v_etot f_cg[6] f_cg[10] file track.txt
+run 1500
+""".format(m=1.5 * MP, r3=0.5 * DP, ylo=y0 - 0.0006, yhi=y0 + 0.0006)
+        return s
+
+    def check(self, rule, gap, **kw):
+        wd, out = H.run(self.scene(rule, gap, **kw), nprocs=2 if kw.get("procs") else 1)
+        tr = [r for r in H.read_table(os.path.join(wd, "track.txt")) if r[0] > 10]  # from the bundling on
+        self.assertEqual(tr[0][3], 1, "the bundled grain was not born shrunk")
+        k = next(k for k, r in enumerate(tr) if r[1] > 0.0)  # first step in contact
+        # the collision's peak overlap: a linear spring-dashpot at the softest stiffness a
+        # contact of these factors has (kn at l = 1), plus the growth cap of the grower
+        meff = 2.0 * MP * MP / (3.0 * MP)
+        bound = H.delta_max(KN, meff, 0.9, 2 * self.V) + self.THR * DP * 2 ** (1 / 3.0)
+        peak = max(r[1] for r in tr)
+        self.assertLess(peak, bound, "the grain and its neighbour overlapped unseen")
+        # they part with no more energy than they came with and growth put in
+        e_in, e_out = tr[k - 1][2], tr[-1][2]
+        self.assertLess(tr[-1][1], 0.0, "the collision did not end in the run")
+        self.assertLessEqual(e_out, e_in + tr[-1][4] + 1e-9 * e_in)
+        # and the check found the grower past its skin (the log's growth line of the second run)
+        moved = [line for line in out.splitlines() if "moved past their skin" in line]
+        n_moved = int(moved[-1].split("(")[-1].split()[0])  # the line of the second run
+        self.assertGreaterEqual(n_moved, 1, "no grower was found past its skin")
+        return peak / bound
+
+    def test_no_contact_missed(self):
+        gaps = [0.01e-3 * k for k in range(1, 11)]
+        for rule in ("relax", "free"):
+            for gap in gaps:
+                with self.subTest(rule=rule, gap=gap):
+                    self.check(rule, gap)
+
+    def test_two_ranks(self):
+        # the cut between the ranks between the grain and its neighbour: the check is collective
+        for gap in (0.03e-3, 0.04e-3):
+            with self.subTest(gap=gap):
+                self.check("relax", gap, y0=0.0094, procs="1 2 1")
+
+
+if __name__ == "__main__":
+    unittest.main()
