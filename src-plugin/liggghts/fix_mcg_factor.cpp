@@ -37,7 +37,8 @@ static bool is_number(const char *s)
 
 // the keywords, in the order of the documentation ('extensive' takes IDs up to the next one)
 static const char *const KEYWORDS[] = {"dp", "growth", "growth_rule", "growth_rate", "growth_every", "growth_spin",
-                                       "growth_steps", "growth_reneighbor", "lost", "max_levels", "extensive"};
+                                       "growth_steps", "growth_lists", "growth_reneighbor", "lost", "max_levels",
+                                       "extensive"};
 
 static bool is_keyword(const char *s)
 {
@@ -121,6 +122,15 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_steps") == 0) {
       gs.steps = a.steps(iarg);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "growth_lists") == 0) {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "regular") && strcmp(arg[iarg + 1], "skin"))) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "keyword 'growth_lists' expects 'regular' or 'skin', got '%s'",
+                 iarg + 1 < narg ? arg[iarg + 1] : "");
+        error->fix_error(FLERR, this, msg);
+      }
+      gs.regular_lists = strcmp(arg[iarg + 1], "regular") == 0;
       iarg += 2;
     } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
       gs.reneigh_gap = a.steps(iarg);
@@ -257,6 +267,11 @@ void FixMcgFactor::init()
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
     growth_unit_->init();
+    // said once per run where the lists cannot be built at the regular radii
+    if (comm->me == 0 && !growth_unit_->lists_note().empty()) {
+      const std::string line = std::string("mcg/factor ") + id + ": " + growth_unit_->lists_note();
+      mcg_log_line(screen, logfile, line.c_str());
+    }
     if (neighbor->delay > 0 || neighbor->every > 1 || !neighbor->dist_check)
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
@@ -306,11 +321,22 @@ void FixMcgFactor::count_operations(ZoneOp op, bigint n)
 
 bool FixMcgFactor::keeps_spin() const { return growth_unit_ && growth_unit_->settings().keep_spin; }
 
-void FixMcgFactor::setup_pre_force(int) { growth_unit_->collect(); }
+void FixMcgFactor::setup_pre_force(int)
+{
+  if (!growth_unit_->regular_lists()) growth_unit_->collect();
+}
 
 void FixMcgFactor::pre_force(int)
 {
-  if (neighbor->ago == 0) growth_unit_->collect();
+  if (neighbor->ago == 0 && !growth_unit_->regular_lists()) growth_unit_->collect();
+}
+
+/* lists at the regular radii: the pair's contact model calls this as it starts computing
+   forces, after every fix's pre_force (the walls' lists are built there): the atoms get their
+   radii back and the growers are collected */
+void FixMcgFactor::before_pair_forces()
+{
+  if (growth_unit_ && growth_unit_->restore()) growth_unit_->collect();
 }
 
 /* after the move, before LIGGGHTS decides on a build: a grower's lists hold while its growth
@@ -318,7 +344,7 @@ void FixMcgFactor::pre_force(int)
    but it moves on between looks); past it, the lists are built at this step */
 void FixMcgFactor::post_integrate()
 {
-  if (growth_unit_->past_skin()) {
+  if (!growth_unit_->regular_lists() && growth_unit_->past_skin()) {
     next_reneighbor = update->ntimestep;
     ++growth_builds_;
     ++moved_builds_;
@@ -327,6 +353,9 @@ void FixMcgFactor::post_integrate()
 
 void FixMcgFactor::end_of_step()
 {
+  if (growth_unit_->restore())
+    error->all(FLERR, "fix mcg/factor: the pair style computed no forces after a neighbour build (the lists "
+                      "at the regular radii need it): use 'growth_lists skin'");
   bool reneighbor = false;
   if (!growth_unit_->step(&reneighbor)) return;
   if (reneighbor) {
@@ -347,7 +376,11 @@ void FixMcgFactor::unpack_comm(int n, int first, double *buf)
   for (int k = 0; k < n; ++k) atom->radius[first + k] = buf[k];
 }
 
-void FixMcgFactor::setup_pre_neighbor() { refresh(true); }
+void FixMcgFactor::setup_pre_neighbor()
+{
+  refresh(true);
+  if (growth_unit_) growth_unit_->inflate();
+}
 
 /* LIGGGHTS' Modify::setup() resets the property/atom values of all atoms to their defaults
    in the first run after the property was created (after setup_pre_neighbor): assign again */
@@ -359,6 +392,11 @@ void FixMcgFactor::setup(int)
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
   growth_builds_ = moved_builds_ = 0;
+  // LIGGGHTS' setup builds the primitive walls' lists again after the forces, at the atoms'
+  // radii (FixWallGran::setup): where something grows, the lists are built again at the first
+  // step, before the first growth look
+  if (growth_unit_ && growth_unit_->regular_lists() && growth_unit_->growers_global() > 0)
+    next_reneighbor = update->ntimestep + 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -458,14 +496,23 @@ void FixMcgFactor::post_run()
     char line[500];
     snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
              "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
-             "coarsenings so far; growth asked for %ld neighbour builds in this run (%ld for growers moved past their skin)",
+             "coarsenings so far; ",
              id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
-             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_,
-             (long)growth_builds_, (long)moved_builds_);
+             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
+    const size_t n = strlen(line);
+    if (growth_unit_->regular_lists())
+      snprintf(line + n, sizeof line - n, "neighbour lists built at the growers' regular radii");
+    else
+      snprintf(line + n, sizeof line - n, "growth asked for %ld neighbour builds in this run (%ld for growers moved "
+               "past their skin)", (long)growth_builds_, (long)moved_builds_);
     mcg_log_line(screen, logfile, line);
   }
 }
-void FixMcgFactor::pre_neighbor() { refresh(false); }
+void FixMcgFactor::pre_neighbor()
+{
+  refresh(false);
+  if (growth_unit_) growth_unit_->inflate();
+}
 
 /* ----------------------------------------------------------------------
    after exchange and borders: give new atoms their factor, learn new levels,
@@ -628,7 +675,7 @@ void FixMcgFactor::grow_level(int n)
 void FixMcgFactor::write_restart(FILE *fp)
 {
   // called on every rank: the outlets' marks are gathered to rank 0
-  std::vector<double> buf = {5.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
+  std::vector<double> buf = {6.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
                              (double)tag_floor_, (double)outlets_.size()};
   for (FixMassflowMesh *f : outlets_) {
     const std::vector<int> &mine = LIGGGHTS_MCG::MassflowView::marked(f);
@@ -648,6 +695,8 @@ void FixMcgFactor::write_restart(FILE *fp)
     buf.push_back((double)total);
     for (int k = 0; k < total && comm->me == 0; ++k) buf.push_back((double)all[k]);
   }
+  // version 6: the step of the last growth look (a look grows by the steps since the last)
+  buf.push_back(growth_unit_ ? (double)growth_unit_->last_look() : -1.0);
   if (comm->me != 0) return;
   int n = (int)(buf.size() * sizeof(double));
   fwrite(&n, sizeof(int), 1, fp);
@@ -677,6 +726,7 @@ void FixMcgFactor::restart(char *buf)
       for (int t = 0; t < ntags; ++t) tags[t] = (int)d[k++];
       restart_marks_.push_back(std::make_pair(id, tags));
     }
+    if (version >= 6 && growth_unit_) growth_unit_->set_last_look((bigint)d[k]);
   }
 }
 

@@ -90,6 +90,9 @@ class FixMcgFactor : public Fix {
     if (!is_wall) { ++n_cg_models_; pair_table_ = table; }
   }
   int cg_models() const { return n_cg_models_; }
+  // the pair's contact model, as it starts computing forces (see mcg_growth.h, lists at the
+  // regular radii)
+  void before_pair_forces();
   LIGGGHTS_MCG::ContactTable *pair_table() const { return pair_table_; }
   // the highest tag given to an entity this run (tags of removed entities are not reused
   // within a step, see mcg_entities.cpp)

@@ -110,6 +110,12 @@ class ContactTable : protected Pointers {
     return tab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
   }
 
+  /* the pair style's pass begins: fix mcg/factor's growth restores the radii after a build */
+  inline void before_pair_forces()
+  {
+    if (fix_) fix_->before_pair_forces();
+  }
+
   /* once per pass (pair style): build the table when a level appeared, contacts or not */
   inline void refresh()
   {

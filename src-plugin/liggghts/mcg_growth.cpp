@@ -40,6 +40,51 @@ void Growth::init()
       FixWallGran *w = static_cast<FixWallGran *>(modify->fix[k]);
       if (!w->is_mesh_wall() && w->primitiveWall()) primitive_walls_.push_back(w->primitiveWall());
     }
+  // the radii are restored by the pair's contact model (hooke/cg) when it starts computing
+  // forces, after every fix's pre_force: every list of the build (the pair's, and those of
+  // the walls, built in their fixes' pre_force in any order) is built at the regular radii
+  lists_note_.clear();
+  regular_lists_ = s_.regular_lists;
+  if (regular_lists_ && !factor_->pair_table()) {
+    regular_lists_ = false;
+    lists_note_ = "the pair's contact model is not hooke/cg: growth keeps within the skin";
+  }
+  inflated_.clear();
+  built_ = false;
+}
+
+void Growth::inflate()
+{
+  inflated_.clear();
+  if (!regular_lists_) return;
+  const double t0 = MPI_Wtime();
+  double *const radius = atom->radius;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int j = 0; j < nall; ++j) {
+    const double rr = factor_->regular_radius(j);
+    if (radius[j] < rr) {
+      inflated_.push_back(std::make_pair(j, radius[j]));
+      radius[j] = rr;
+    }
+  }
+  built_ = true;
+  const double dt = MPI_Wtime() - t0;
+  t_ += dt;
+  t_collect_ += dt;
+}
+
+bool Growth::restore()
+{
+  if (!built_) return false;
+  built_ = false;
+  const double t0 = MPI_Wtime();
+  double *const radius = atom->radius;
+  for (const std::pair<int, double> &p : inflated_) radius[p.first] = p.second;
+  inflated_.clear();
+  const double dt = MPI_Wtime() - t0;
+  t_ += dt;
+  t_collect_ += dt;
+  return true;
 }
 
 /* normal stiffness of a contact between types and factor levels (the pair model's table) */
@@ -321,7 +366,7 @@ void Growth::collect_wall_neighbours()
 
 bool Growth::past_skin()
 {
-  if (ngrow_global_ == 0) return false;
+  if (ngrow_global_ == 0 || regular_lists_) return false;
   const double t0 = MPI_Wtime();
   int mine = 0;
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
@@ -390,9 +435,11 @@ bool Growth::step(bool *reneighbor)
     const int nnb = near_start_[k + 1] - near_start_[k];
     const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
     // the neighbour lists stay valid while displacement + growth since the build <= skin/2
+    // (lists at the regular radii: no limit)
     const double *h = &hold_[4 * k];
-    const double disp = std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
-    const double budget = h[3] + half_skin - disp - r;
+    const double budget = regular_lists_ ? HUGE_VAL
+        : h[3] + half_skin - r -
+          std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
     // the skin left limited the jump to r_new: re-neighbour so that growth can go on
     auto skin_stops = [&](double r_new) { return r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg; };
     // held at its radius at the last look by neighbour j (an overlap of the allowance or

@@ -5,9 +5,15 @@
    pair's neighbour list) and wall elements; at the end of every step it grows each one as
    far as the chosen rule allows, keeps its angular momentum (I omega) while the radius
    changes, and adds up the elastic energy the growth put into the contacts (the work done
-   by growth, J). The owning fix sends the ghosts the new radii and forces a re-neighbouring
-   when growth used up the skin, or when a grower has since moved past it (past_skin(), after
-   every move: LIGGGHTS' own check sees the displacement only).
+   by growth, J). The owning fix sends the ghosts the new radii.
+
+   The neighbour lists (growth_lists): by default every list is built with the shrunk atoms
+   at their regular radii (inflate() before the build, restore() when the pair style starts
+   computing forces), so a grower can never outgrow them and growth has no reason to ask for
+   a build. With 'growth_lists skin' they are built at the current radii: a look then caps
+   growth so that growth plus displacement since the build stays within half the skin, the
+   owning fix forces a re-neighbouring when growth used up the skin, and after every move
+   when a grower has moved past it (past_skin(): LIGGGHTS' own check sees displacement only).
 
    A look visits only each grower's near neighbours: those that may come within its reach
    (its regular radius plus theirs, see step()) before some atom has moved by half a slack
@@ -29,6 +35,7 @@
 #ifndef MCG_GROWTH_UNIT_H
 #define MCG_GROWTH_UNIT_H
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -53,7 +60,8 @@ class Growth : protected Pointers {
     mcg::GrowthRule rule = mcg::GrowthRule::Relax;
     double rate = -1.0;      // relax: fraction of the regular diameter per collision time (< 0: threshold)
     int steps = 1;           // at most r_reg / steps per step
-    int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth
+    int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth (lists within the skin)
+    bool regular_lists = true;  // the neighbour lists built at the growers' regular radii (else within the skin)
     bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
     int every = 10;          // relax and free: growth evaluated every this many steps (and
                              // right after each neighbour build), by the steps since the last look
@@ -62,7 +70,16 @@ class Growth : protected Pointers {
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
 
   const Settings &settings() const { return s_; }
-  void init();     // the primitive walls of this run
+  void init();     // the primitive walls of this run, and how the lists are built
+  /* lists at the regular radii (regular_lists(), this run): before a neighbour build
+     (pre_neighbor), every shrunk local and ghost atom takes its regular radius; when the pair
+     style starts computing forces (after every fix's pre_force, where the walls build their
+     lists), restore() gives the radii back. A grower then never outgrows its lists: no skin
+     budget, no builds asked for. */
+  void inflate();
+  bool restore();  // true at the first call after a build (the same on every rank)
+  bool regular_lists() const { return regular_lists_; }
+  const std::string &lists_note() const { return lists_note_; }  // why not, this run
   void collect();  // after a neighbour build: the local growers and their neighbours
   /* one growth step of every local grower; returns true when some rank grew (collective:
      then the ghosts need the new radii); asks for a re-neighbouring through *reneighbor */
@@ -75,6 +92,8 @@ class Growth : protected Pointers {
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   double work() const { return work_; }         // J, done by all growers so far (same on every rank)
   void set_work(double w) { work_ = w; }        // restart
+  bigint last_look() const { return last_eval_; }   // step of the last look (-1: none yet)
+  void set_last_look(bigint step) { last_eval_ = step; }  // restart
   double seconds() const { return t_; }                  // collecting and growing
   double collect_seconds() const { return t_collect_; }  // of which collecting at builds
   void reset_seconds() { t_ = t_collect_ = 0.0; }
@@ -131,6 +150,10 @@ class Growth : protected Pointers {
   double work_;
   double t_, t_collect_;
   bigint last_eval_;  // step of the last growth look (-1: none yet)
+  bool regular_lists_ = false;                     // this run's lists at the regular radii
+  std::string lists_note_;                         // why not (a wall mesh defined after the fix)
+  std::vector<std::pair<int, double> > inflated_;  // atoms at their regular radius for a build, and their radius
+  bool built_ = false;                             // inflated for a build, not yet restored
 };
 
 }  // namespace LIGGGHTS_MCG

@@ -96,7 +96,13 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
   {
     if (scdata.contact_flags) *scdata.contact_flags |= CONTACT_NORMAL_MODEL;
   }
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { table_.refresh(); }
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &)
+  {
+    // after the fixes' pre_force: growth gives the atoms their radii back after a build
+    // (lists at the regular radii, fix mcg/factor)
+    if (!cmb_->is_wall()) table_.before_pair_forces();
+    table_.refresh();
+  }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
  private:

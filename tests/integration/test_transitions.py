@@ -36,9 +36,16 @@ run 3000
 """ + STATE.format(tag="after")
 
 
-def empty_space(rule, threshold, law="l2", skin=0.0003):
+def empty_space(rule, threshold, law="l2", skin=0.0003, growth_steps=1, lists="regular"):
     return base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", law=law, growth=threshold, gravity=False,
-                floor=False, rule=rule, skin=skin)
+                floor=False, rule=rule, skin=skin, growth_steps=growth_steps, extra="growth_lists %s" % lists)
+
+
+# the two ways of building the lists while something grows: at the growers' regular radii
+# (the default; a grower in free space then reaches its size at its first look, here slowed
+# to r_reg / 200 a step, a twentieth of its size a look, so that the growth can be watched),
+# and within the skin (a grower grows at most half the skin between two builds)
+LISTS = (dict(lists="regular", growth_steps=200), dict(lists="skin"))
 
 
 class IsolatedRefinement(unittest.TestCase):
@@ -46,7 +53,12 @@ class IsolatedRefinement(unittest.TestCase):
     through their whole growth, for every ladder step and threshold."""
 
     def check(self, rule, threshold, l_parent, k_children, orient="axes"):
-        s = empty_space(rule, threshold) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
+        for lists in ("regular", "skin"):
+            with self.subTest(lists=lists):
+                self.check_lists(rule, threshold, l_parent, k_children, orient, lists)
+
+    def check_lists(self, rule, threshold, l_parent, k_children, orient, lists):
+        s = empty_space(rule, threshold, lists=lists) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
         s += "run 1\n" + STATE.format(tag="before") + TRACK + """
 region zone block INF INF INF INF INF INF units box
 fix ref all mcg/refine region zone target 1 every 10 orient %s
@@ -99,7 +111,12 @@ class SpinThroughGrowth(unittest.TestCase):
     """The spin rules of the paper at the regular size, I omega constant while growing."""
 
     def test_refined_spinning_grain(self):
-        s = empty_space("relax", 0.015) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
+        for kw in LISTS:
+            with self.subTest(**kw):
+                self.refined_spinning_grain(kw)
+
+    def refined_spinning_grain(self, kw):
+        s = empty_space("relax", 0.015, **kw) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
         s += REFINE_ALL
         wd, out = H.run(s)
         a = state(out, "after")
@@ -124,8 +141,14 @@ class SpinThroughGrowth(unittest.TestCase):
         self.assertAlmostEqual(lz[-1] / lz_parent, 0.5, delta=5e-6)
 
     def test_merged_spinning_pair(self):
-        # a small skin: the growth from r to cbrt(2) r takes several neighbour builds
-        s = empty_space("relax", 0.015, law="l2", skin=0.0001)
+        # lists within a small skin: the growth from r to cbrt(2) r takes several neighbour
+        # builds
+        for kw in (dict(lists="regular", growth_steps=200), dict(lists="skin", skin=0.0001)):
+            with self.subTest(**kw):
+                self.merged_spinning_pair(kw)
+
+    def merged_spinning_pair(self, kw):
+        s = empty_space("relax", 0.015, law="l2", **kw)
         s += single(1, 0.0095, 0.01, 0.01, DP) + single(2, 0.0105 + 1e-5, 0.01, 0.01, DP)
         s += "set atom 1 omegaz 100\nset atom 2 omegaz 100\n"
         s += "run 1\n" + TRACK + """
@@ -187,8 +210,8 @@ class GrowthRate(unittest.TestCase):
 
 
 class GrowthPastSkin(unittest.TestCase):
-    """A grower's pair list holds while its growth plus its displacement since the last build
-    stays within half the skin. A look caps its growth there, but the grower moves on until its
+    """Lists within the skin (growth_lists skin): a grower's pair list holds while its growth
+    plus its displacement since the last build stays within half the skin. A look caps its growth there, but the grower moves on until its
     next look: after every move fix mcg/factor checks each grower and has the lists built where
     one has gone past. The scene makes that window wide: a pair bundled into a grain of factor
     cbrt(2), born shrunk, that grows by half the skin at each look and looks only at the builds
@@ -201,11 +224,11 @@ class GrowthPastSkin(unittest.TestCase):
 
     V, SKIN, THR = 0.05, 5e-5, 0.001
 
-    def scene(self, rule, gap, y0=0.01, procs=None):
+    def scene(self, rule, gap, y0=0.01, procs=None, lists="skin"):
         xm = 0.5 * (0.0095 + 0.0105 + 1e-5)  # the merged grain's centre
         rf = 0.5 * DP * 2 ** (1 / 3.0)         # and its regular radius
         s = base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", growth=self.THR, gravity=False, floor=False, rule=rule,
-                 skin=self.SKIN, extra="growth_every 1000 growth_reneighbor 1000")
+                 skin=self.SKIN, extra="growth_every 1000 growth_reneighbor 1000 growth_lists %s" % lists)
         if procs:
             s = s.replace("region        domain", "processors %s\nregion        domain" % procs, 1)
         s += single(1, 0.0095, y0, 0.01, DP, vy=self.V) + single(2, 0.0105 + 1e-5, y0, 0.01, DP, vy=self.V)
@@ -228,8 +251,12 @@ run 1500
 
     def check(self, rule, gap, **kw):
         wd, out = H.run(self.scene(rule, gap, **kw), nprocs=2 if kw.get("procs") else 1)
-        tr = [r for r in H.read_table(os.path.join(wd, "track.txt")) if r[0] > 10]  # from the bundling on
-        self.assertEqual(tr[0][3], 1, "the bundled grain was not born shrunk")
+        tr = [r for r in H.read_table(os.path.join(wd, "track.txt")) if r[0] >= 10]  # from the bundling on
+        regular = kw.get("lists") == "regular"
+        # born shrunk at step 10: lists at the regular radii let it reach its size at its first
+        # look (that step), within the skin it takes several builds
+        self.assertEqual(tr[0][3], 0 if regular else 1)
+        self.assertEqual(tr[1][3], 0 if regular else 1)
         k = next(k for k, r in enumerate(tr) if r[1] > 0.0)  # first step in contact
         # the collision's peak overlap: a linear spring-dashpot at the softest stiffness a
         # contact of these factors has (kn at l = 1), plus the growth cap of the grower
@@ -241,6 +268,9 @@ run 1500
         e_in, e_out = tr[k - 1][2], tr[-1][2]
         self.assertLess(tr[-1][1], 0.0, "the collision did not end in the run")
         self.assertLessEqual(e_out, e_in + tr[-1][4] + 1e-9 * e_in)
+        if regular:
+            self.assertIn("neighbour lists built at the growers' regular radii", out)
+            return peak / bound
         # and the check found the grower past its skin (the log's growth line of the second run)
         moved = [line for line in out.splitlines() if "moved past their skin" in line]
         n_moved = int(moved[-1].split("(")[-1].split()[0])  # the line of the second run
@@ -253,6 +283,14 @@ run 1500
             for gap in gaps:
                 with self.subTest(rule=rule, gap=gap):
                     self.check(rule, gap)
+
+    def test_lists_at_regular_radii(self):
+        # the same flights with the lists built at the regular radii: nothing to check, nothing
+        # missed
+        for gap in (0.01e-3, 0.03e-3, 0.04e-3, 0.07e-3):
+            with self.subTest(gap=gap):
+                self.check("relax", gap, lists="regular")
+        self.check("relax", 0.03e-3, y0=0.0094, procs="1 2 1", lists="regular")
 
     def test_two_ranks(self):
         # the cut between the ranks between the grain and its neighbour: the check is collective
