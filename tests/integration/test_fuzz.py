@@ -10,7 +10,7 @@ runs that scene alone and keeps its folder. MCG_FUZZ_SCENES sets the number of s
 What a scene draws (scene() below): 1 or 2 processors (processors 2 1 1, 1 2 1, 1 1 2 or
 automatic); contact law l2, l3, sds or sds-fric, mixing restitution or params; growth rule relax,
 threshold or free with threshold 0.001, 0.005 or 0.015 and at times growth_every, growth_steps,
-growth_rate, growth_reneighbor, growth_spin omega; gravity or none; each side periodic or closed
+growth_rate, growth_lists skin with growth_reneighbor, growth_spin omega; gravity or none; each side periodic or closed
 by primitive walls, the floor primitive or a mesh; one primary diameter, or a second atom type
 with its own (0.7 or 1.5 dp); a factor ladder of 1 to 3 bed levels 2^(j/3) (j = 0..12, factors
 1..16, the cbrt(2) steps included) and 1 to 3 zones (blocks or cylinders, crossing the box's
@@ -160,8 +160,10 @@ def scene(seed, k):
         p["growth"]["growth_steps"] = r.choice([2, 4, 10])
     if p["rule"] == "relax" and r.random() < 0.3:
         p["growth"]["growth_rate"] = r.choice([0.0001, 0.01, 0.1])
-    if r.random() < 0.2:
-        p["growth"]["growth_reneighbor"] = r.choice([1, 3, 50])
+    if r.random() < 0.3:  # the lists within the skin (the default: at the regular radii)
+        p["growth"]["growth_lists"] = "skin"
+        if r.random() < 0.5:
+            p["growth"]["growth_reneighbor"] = r.choice([1, 3, 50])
     if r.random() < 0.1:
         p["growth"]["growth_spin"] = "omega"
     p["gravity"] = r.random() < 0.5
