@@ -339,7 +339,8 @@ void FixMcgFactor::before_pair_forces()
   if (growth_unit_ && growth_unit_->restore()) growth_unit_->collect();
 }
 
-/* after the move, before LIGGGHTS decides on a build: a grower's lists hold while its growth
+/* growth_lists skin only (at the regular radii nothing can outgrow the lists): after the
+   move, before LIGGGHTS decides on a build: a grower's lists hold while its growth
    plus displacement since the build stays within half the skin (a look caps its growth there,
    but it moves on between looks); past it, the lists are built at this step */
 void FixMcgFactor::post_integrate()

@@ -151,7 +151,7 @@ class Growth : protected Pointers {
   double t_, t_collect_;
   bigint last_eval_;  // step of the last growth look (-1: none yet)
   bool regular_lists_ = false;                     // this run's lists at the regular radii
-  std::string lists_note_;                         // why not (a wall mesh defined after the fix)
+  std::string lists_note_;                         // why not (the pair model is not hooke/cg)
   std::vector<std::pair<int, double> > inflated_;  // atoms at their regular radius for a build, and their radius
   bool built_ = false;                             // inflated for a build, not yet restored
 };
