@@ -24,6 +24,9 @@ D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
 def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001", **var):
     # the rungs that name no growth rate ran at 0.1 % (the default before the rate03 rungs)
     var.setdefault("grate", "0.001")
+    # growth looks every 10 steps (fix mcg/factor's default) unless the rung says: the rungs
+    # that name none ran at 10, before the example's default became 30
+    var.setdefault("gevery", "10")
     v = L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2), thr=thr, **var), l / 4.0, float(l),
                   paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
                   main=not label.startswith("MCG 8/4/2 (z2"))
@@ -48,6 +51,11 @@ VARIANTS = [
     # these runs; the rungs above ran at 0.1 %)
     mcg("mcg842_rate03", 8, 0.03, 0.015, "MCG 8/4/2 (1) rate 0.03%", study=False, grate="0.0003"),
     mcg("mcg842b_rate03", 8, 0.025, 0.01, "MCG 8/4/2 (2) rate 0.03%", study=False, grate="0.0003"),
+    # the same with growth looks every 30 steps (the example's default since these runs)
+    mcg("mcg842_rate03_every30", 8, 0.03, 0.015, "MCG 8/4/2 (1) rate 0.03%, looks every 30", study=False,
+        grate="0.0003", gevery="30"),
+    mcg("mcg842b_rate03_every30", 8, 0.025, 0.01, "MCG 8/4/2 (2) rate 0.03%, looks every 30", study=False,
+        grate="0.0003", gevery="30"),
     # flow-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the orifice's
     # entrance + d0) / (l d_p) < 15, coarsen where N > 40; rate 0.03 % (the default)
     mcg("mcg842_adapt", 8, 0.03, 0.015, "MCG 8/4/2 adaptive (N < 15)", study=False, grate="0.0003", adapt="1"),

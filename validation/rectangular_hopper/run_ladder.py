@@ -28,15 +28,17 @@ SEEDS = [32452867, 15485941, 86028157]  # of the filling (insert/pack); the firs
 
 
 def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **var):
-    """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate). The
+    """MCG 4/2/1 with zones below z1 and z2; var: further input variables (grule, grate, gevery). The
     rungs that name no growth rate ran at 0.1 % of the diameter per collision time, the default
     until the 0.03 % runs below made 0.03 % the default: they keep 0.1 %."""
     var.setdefault("grate", "0.001")
+    study = thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule", "grate"} and var["grate"] == "0.001"
+    # growth looks every 10 steps (fix mcg/factor's default) unless the rung says: every rung
+    # here ran at 10, before the example's default became 30
+    var.setdefault("gevery", "10")
     v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
                   dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr, **var), 1.0, 4.0, paper_delta=paper,
-                  paper_tnorm=None, main=main, seeds=seeds,
-                  zone_dist=z2 / S if thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule", "grate"}
-                  and var["grate"] == "0.001" else None)
+                  paper_tnorm=None, main=main, seeds=seeds, zone_dist=z2 / S if study else None)
     v.group = "MCG 4/2/1, threshold 0.1 %"
     return v
 
