@@ -33,8 +33,9 @@ def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **v
     until the 0.03 % runs below made 0.03 % the default: they keep 0.1 %."""
     var.setdefault("grate", "0.001")
     study = thr == "0.001" and var.get("grule", "relax") == "relax" and set(var) <= {"grule", "grate"} and var["grate"] == "0.001"
-    # growth looks every 10 steps (fix mcg/factor's default) unless the rung says: every rung
-    # here ran at 10, before the example's default became 30
+    # growth looks every 10 steps (fix mcg/factor's default) unless the rung says: the rungs
+    # that name none ran at 10 (or every step, before growth_every existed), before the
+    # example's default became 30
     var.setdefault("gevery", "10")
     v = L.Variant(name, label or "MCG 4/2/1 (z2 %.2g S)" % (z2 / S),
                   dict(mode="mcg", l="4", z1=str(z1), z2=str(z2), thr=thr, **var), 1.0, 4.0, paper_delta=paper,
