@@ -1,0 +1,147 @@
+"""Long hopper runs in checkpointed stretches: a run that is stopped at any moment goes on
+from its last checkpoint when the driver is started again.
+
+A run lives in a folder of its own (`out`): restart/ holds the example's checkpoints
+(conical.<step>.restart, written every `ckpt` s of discharge by the example's `-var ckpt`),
+discharge.txt and levels.txt the records, and segments.csv one row per stretch (steps, wall
+and loop time, ranks, revision, machine). Several variants can share one fill: the fill is a
+run of its own with `-var fillonly 1`, whose restart/open.restart every variant starts from.
+
+    from mcgtools import longrun
+    longrun.fill(example_dir, fill_dir, script, vars, np_)
+    longrun.advance(example_dir, run_dir, script, vars, np_, start=open_restart, tend=1.0)
+"""
+import csv
+import glob
+import os
+import re
+import subprocess
+import time
+
+from .mpi import mpi_launcher
+from .revision import git_revision, machine
+
+SEGMENT_FIELDS = ["segment", "from_step", "to_step", "steps", "ranks", "wall_s", "loop_s", "cpu_s",
+                  "revision", "machine"]
+
+
+def checkpoints(run_dir):
+    """(step, path) of the run's checkpoints, oldest first"""
+    out = []
+    for p in glob.glob(os.path.join(run_dir, "restart", "conical.*.restart")):
+        m = re.search(r"\.(\d+)\.restart$", p)
+        if m:
+            out.append((int(m.group(1)), p))
+    return sorted(out)
+
+
+def _loop_times(log):
+    """(loop seconds, steps) of each run of a LIGGGHTS log"""
+    res = []
+    if os.path.exists(log):
+        for line in open(log, errors="replace"):
+            m = re.match(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", line)
+            if m:
+                res.append((float(m.group(1)), int(m.group(3))))
+    return res
+
+
+def truncate_records(run_dir, t_keep):
+    """drop the record rows written after simulated time t_keep (those of a stretch that was
+    stopped after its last checkpoint; the next stretch writes them again)"""
+    for name in ("discharge.txt", "levels.txt"):
+        p = os.path.join(run_dir, name)
+        if not os.path.exists(p):
+            continue
+        keep = []
+        for line in open(p):
+            s = line.split()
+            if s and not line.startswith("#"):
+                try:
+                    if float(s[0]) > t_keep + 1e-12:
+                        continue
+                except ValueError:
+                    pass
+            keep.append(line)
+        with open(p, "w") as f:
+            f.writelines(keep)
+
+
+def _launch(example_dir, script, variables, np_, log, stdout, nice):
+    cmd = ["stdbuf", "-oL", os.environ.get("LIGGGHTS_BIN", os.path.join(_root(), "build", "liggghts")),
+           "-in", script, "-log", log, "-echo", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    cmd = mpi_launcher(np_) + cmd
+    if nice:
+        cmd = ["nice", "-n", str(nice)] + cmd
+    t0 = time.time()
+    with open(stdout, "w") as f:
+        rc = subprocess.call(cmd, cwd=example_dir, stdout=f, stderr=subprocess.STDOUT)
+    return rc, time.time() - t0
+
+
+def _root():
+    return os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def _record_segment(run_dir, row):
+    p = os.path.join(run_dir, "segments.csv")
+    new = not os.path.exists(p)
+    with open(p, "a", newline="") as f:
+        w = csv.DictWriter(f, SEGMENT_FIELDS)
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def fill(example_dir, fill_dir, script, variables, np_, nice=0):
+    """fill and settle once (-var fillonly 1); returns the opening restart file"""
+    opened = os.path.join(fill_dir, "restart", "open.restart")
+    if os.path.exists(opened):
+        return opened
+    os.makedirs(fill_dir, exist_ok=True)
+    var = dict(variables, out=fill_dir, fillonly=1)
+    rc, wall = _launch(example_dir, script, var, np_, os.path.join(fill_dir, "log.fill.liggghts"),
+                       os.path.join(fill_dir, "stdout.fill.txt"), nice)
+    if rc != 0 or not os.path.exists(opened):
+        raise RuntimeError("fill in %s failed (rc %d): see stdout.fill.txt there" % (fill_dir, rc))
+    loops = _loop_times(os.path.join(fill_dir, "log.fill.liggghts"))
+    _record_segment(fill_dir, dict(segment="fill", from_step=0, to_step=sum(s for _, s in loops),
+                                   steps=sum(s for _, s in loops), ranks=np_, wall_s="%.1f" % wall,
+                                   loop_s="%.1f" % sum(t for t, _ in loops),
+                                   cpu_s="%.1f" % (np_ * sum(t for t, _ in loops)),
+                                   revision=git_revision(_root()), machine=machine()))
+    return opened
+
+
+def advance(example_dir, run_dir, script, variables, np_, start, nopen, dt, tend, nice=0):
+    """run one stretch: from the run's last checkpoint (or `start`, the opening restart, for a
+    new run) up to tend s of discharge, the example writing checkpoints on the way. Returns the
+    discharge time reached (from the records)."""
+    os.makedirs(os.path.join(run_dir, "restart"), exist_ok=True)
+    cks = checkpoints(run_dir)
+    if cks:
+        step, restart = cks[-1]
+        truncate_records(run_dir, (step - nopen) * dt)
+    else:
+        step, restart = nopen, start
+        for name in ("discharge.txt", "levels.txt"):  # a stretch stopped before its first checkpoint
+            if os.path.exists(os.path.join(run_dir, name)):
+                os.remove(os.path.join(run_dir, name))
+    nend = nopen + int(round(tend / dt))
+    if step >= nend:
+        return (step - nopen) * dt
+    seg = len([p for p in glob.glob(os.path.join(run_dir, "log.*.liggghts"))]) + 1
+    log = os.path.join(run_dir, "log.%d.liggghts" % seg)
+    var = dict(variables, out=run_dir, cont=1, restartfile=restart, tend=tend)
+    rc, wall = _launch(example_dir, script, var, np_, log, os.path.join(run_dir, "stdout.%d.txt" % seg), nice)
+    loops = _loop_times(log)
+    done = sum(s for _, s in loops)
+    _record_segment(run_dir, dict(segment=seg, from_step=step, to_step=step + done, steps=done, ranks=np_,
+                                  wall_s="%.1f" % wall, loop_s="%.1f" % sum(t for t, _ in loops),
+                                  cpu_s="%.1f" % (np_ * sum(t for t, _ in loops)),
+                                  revision=git_revision(_root()), machine=machine()))
+    if rc != 0:
+        raise RuntimeError("stretch %d in %s stopped (rc %d): see stdout.%d.txt there" % (seg, run_dir, rc, seg))
+    return (step + done - nopen) * dt
