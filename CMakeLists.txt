@@ -79,6 +79,10 @@ target_include_directories(mcg_plugin_obj PRIVATE "${CMAKE_SOURCE_DIR}/src-plugi
 target_include_directories(mcg_plugin_obj SYSTEM PRIVATE "${LIGGGHTS_SRC}")
 target_compile_definitions(mcg_plugin_obj PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX LAMMPS_GZIP)
 target_compile_options(mcg_plugin_obj PRIVATE -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
+# error messages name the plugin's files relative to the checkout (src-plugin/liggghts/...), as
+# LIGGGHTS' own name theirs, not by the build machine's absolute path
+target_compile_options(mcg_plugin_obj PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/="
+                       "-fmacro-prefix-map=${CMAKE_BINARY_DIR}/=")
 target_link_libraries(mcg_plugin_obj PUBLIC MPI::MPI_C)
 set_target_properties(mcg_plugin_obj PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
 

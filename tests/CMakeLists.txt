@@ -64,6 +64,9 @@ mcg_integration_test(mcg.inherit_extensive test_inherit Extensive)
 mcg_integration_test(mcg.inherit_bookkeeping test_inherit Bookkeeping)
 mcg_integration_test(mcg.inherit_bad_input test_inherit BadInput)
 mcg_integration_test(factor.lost test_factor Lost)
+# the project's patches of LIGGGHTS bugs (scripts/patches/), on what a user met
+mcg_integration_test(liggghts.error_messages test_liggghts_fixes ErrorMessages)
+mcg_integration_test(liggghts.screen_none test_liggghts_fixes ScreenNone)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules,
 # growth never outruns the neighbour lists
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)

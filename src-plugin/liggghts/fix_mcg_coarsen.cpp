@@ -53,6 +53,8 @@ void FixMcgCoarsen::init()
     if (FixMcgRefine *r = dynamic_cast<FixMcgRefine *>(modify->fix[k])) refiners_.push_back(r);
 }
 
+bool FixMcgCoarsen::acts_on_factor(double l) const { return mcg::bundled_factor(l) <= target_ * (1.0 + mcg::TARGET_TOL); }
+
 bool FixMcgCoarsen::wants(int i) const
 {
   return mcg::bundled_factor(factor_->factor()[i]) <= target_ * (1.0 + mcg::TARGET_TOL);

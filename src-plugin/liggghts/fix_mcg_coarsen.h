@@ -31,6 +31,7 @@ class FixMcgCoarsen : public FixMcgZone {
 
  protected:
   bool wants(int i) const;
+  bool acts_on_factor(double l) const;
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "coarsening"; }
   FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Coarsen; }

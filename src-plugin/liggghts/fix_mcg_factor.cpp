@@ -91,6 +91,14 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
   if (igroup != 0)
     error->fix_error(FLERR, this, "must be applied to group 'all': every entity has a factor");
+  // one fix holds every entity's factor (the same ID again replaces it, after read_restart)
+  for (int k = 0; k < modify->nfix; ++k)
+    if (strcmp(modify->fix[k]->style, style) == 0 && strcmp(modify->fix[k]->id, id) != 0) {
+      char msg[300];
+      snprintf(msg, sizeof msg, "fix %s mcg/factor is defined already: one fix holds every entity's factor "
+               "(define it once, or with the same ID to replace it)", modify->fix[k]->id);
+      error->fix_error(FLERR, this, msg);
+    }
 
   const int ntypes = atom->ntypes;
   dp_.assign(ntypes + 1, 0.0);
@@ -389,6 +397,7 @@ void FixMcgFactor::setup(int)
 {
   tally_step_ = -1;  // atoms may have been deleted or created between runs at the same step
   refresh(true);
+  check_models();
   restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
@@ -613,6 +622,7 @@ void FixMcgFactor::add_levels(const std::vector<double> &local_new)
         error->all(FLERR, msg);
       }
   ++version_;
+  check_models();
   if (comm->me == 0) {
     char line[512];
     int m = snprintf(line, sizeof line, "mcg/factor: %d factor level(s):", levels_.size());
@@ -620,6 +630,15 @@ void FixMcgFactor::add_levels(const std::vector<double> &local_new)
       m += snprintf(line + m, sizeof line - m, " %.6g", levels_.factor(k));
     mcg_log_line(screen, logfile, line);
   }
+}
+
+/* the largest factor other than 1 present must meet hooke/cg models of one law (collective) */
+void FixMcgFactor::check_models()
+{
+  double off_unit = 0.0;
+  for (int k = 0; k < levels_.size(); ++k)
+    if (std::fabs(levels_.factor(k) - 1.0) > FACTOR_TOL) off_unit = std::max(off_unit, levels_.factor(k));
+  LIGGGHTS_MCG::check_contact_models(lmp, laws_, off_unit);
 }
 
 /* ----------------------------------------------------------------------

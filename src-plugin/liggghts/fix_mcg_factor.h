@@ -28,6 +28,7 @@ FixStyle(mcg/factor,FixMcgFactor)
 #include "fix_property_atom.h"
 #include "cg_levels.h"
 #include "mcg_entities.h"
+#include "mcg_model_check.h"
 #include <string>
 #include <vector>
 
@@ -85,9 +86,16 @@ class FixMcgFactor : public Fix {
   bool keeps_spin() const;
   // CG-aware pair contact models register at their init (walls do not count); the pair
   // model's coefficient table serves the growth unit (stiffness of a contact)
-  void register_cg_model(bool is_wall, LIGGGHTS_MCG::ContactTable *table)
+  void register_cg_model(bool is_wall, LIGGGHTS_MCG::ContactTable *table, mcg::Scaling law, const char *wall_id)
   {
-    if (!is_wall) { ++n_cg_models_; pair_table_ = table; }
+    if (!is_wall) {
+      ++n_cg_models_;
+      pair_table_ = table;
+      laws_.pair_registered = true;
+      laws_.pair = law;
+    } else if (wall_id) {
+      laws_.walls[wall_id] = law;
+    }
   }
   int cg_models() const { return n_cg_models_; }
   // the pair's contact model, as it starts computing forces (see mcg_growth.h, lists at the
@@ -136,6 +144,8 @@ class FixMcgFactor : public Fix {
   std::vector<double> leaving_;     // tag, x, y, z, factor of atoms outside a fixed boundary
   int n_cg_models_;
   LIGGGHTS_MCG::ContactTable *pair_table_;
+  LIGGGHTS_MCG::ModelLaws laws_;  // the CG-aware models that connected, and their laws
+  void check_models();            // every factor present meets a hooke/cg model, one law
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
   double deleted_by_outlets_;  // atoms deleted by fix massflow/mesh so far

@@ -47,6 +47,8 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
 
 /* a grain that is still growing waits until it has its regular size: the sibling-free
    pattern is laid out on the regular radius */
+bool FixMcgRefine::acts_on_factor(double l) const { return l > target_ * (1.0 + mcg::TARGET_TOL); }
+
 bool FixMcgRefine::wants(int i) const
 {
   return factor_->factor()[i] > target_ * (1.0 + mcg::TARGET_TOL) && atom->radius[i] >= factor_->regular_radius(i) * (1.0 - mcg::GROWN_TOL);

@@ -30,6 +30,7 @@ class FixMcgRefine : public FixMcgZone {
 
  protected:
   bool wants(int i) const;
+  bool acts_on_factor(double l) const;
   int apply(LIGGGHTS_MCG::Entities &e);
   const char *what() const { return "refinement"; }
   FixMcgFactor::ZoneOp op() const { return FixMcgFactor::ZoneOp::Refine; }

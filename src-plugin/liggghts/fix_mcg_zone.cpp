@@ -1,6 +1,8 @@
 /* liggghts-mcg: common part of the MCG zone fixes.  GPL-2.0-or-later, as LIGGGHTS. */
 
 #include "fix_mcg_zone.h"
+
+#include <algorithm>
 #include "mcg_log.h"
 
 #include <cmath>
@@ -131,6 +133,22 @@ void FixMcgZone::check_levels()
 /* at a check step, after the positions moved: anything to do anywhere? then re-neighbour */
 void FixMcgZone::setup(int)
 {
+  // a zone whose target no factor present can move toward does nothing: say so once a run
+  const mcg::LevelSet &lev = factor_->levels();
+  bool acts = lev.size() == 0;
+  double lo = 0.0, hi = 0.0;
+  for (int k = 0; k < lev.size(); ++k) {
+    acts = acts || acts_on_factor(lev.factor(k));
+    lo = k ? std::min(lo, lev.factor(k)) : lev.factor(k);
+    hi = k ? std::max(hi, lev.factor(k)) : lev.factor(k);
+  }
+  if (!acts && comm->me == 0) {
+    char msg[400];
+    snprintf(msg, sizeof msg, "fix %s %s: target %g cannot %s any factor present (%g to %g): this zone does "
+             "nothing unless such entities appear", id, style, target_, op() == FixMcgFactor::ZoneOp::Refine ?
+             "refine" : "coarsen", lo, hi);
+    error->warning(FLERR, msg);
+  }
   t_zone_ = 0.0;
   ndone_run_ = 0;
   t_run_start_ = MPI_Wtime();

@@ -45,6 +45,9 @@ class FixMcgZone : public Fix {
  protected:
   // is local atom i one this zone would change now? (factor test only; region tested after)
   virtual bool wants(int i) const = 0;
+  // can an entity of factor l be changed by this zone at all? (refine: l above the target;
+  // coarsen: its bundle within the target; true for fix mcg/adapt, whose ladder decides)
+  virtual bool acts_on_factor(double) const { return true; }
   // is local atom i one this fix changes at this check step? (default: wants, then the region)
   virtual bool selects(int i);
   // change the candidates of this rank; returns the number of operations done locally

@@ -14,7 +14,11 @@
 #include <cstdio>
 #include <vector>
 
+#include <string>
+
 #include "atom.h"
+#include "contact_interface.h"
+#include "fix.h"
 #include "mcg_log.h"
 #include "comm.h"
 #include "error.h"
@@ -33,6 +37,22 @@ namespace LIGGGHTS_MCG {
 
 using namespace LAMMPS_NS;
 
+/* the fix a wall's contact model belongs to: its history set-up is the fix wall/gran (NULL
+   for the pair style's models) */
+inline const char *wall_fix_id(LIGGGHTS::IContactHistorySetup *hsetup)
+{
+  Fix *f = dynamic_cast<Fix *>(hsetup);
+  return f ? f->id : NULL;
+}
+
+/* how messages name a contact model: "model hooke/cg", or "model hooke/cg (wall, fix ID)" */
+inline std::string model_caller(const char *model, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall)
+{
+  if (!is_wall) return model;
+  const char *id = wall_fix_id(hsetup);
+  return std::string(model) + (id ? std::string(" (wall, fix ") + id + ")" : std::string(" (wall)"));
+}
+
 class ContactTable : protected Pointers {
  public:
   ContactTable(LAMMPS *lmp, bool is_wall) :
@@ -42,7 +62,7 @@ class ContactTable : protected Pointers {
 
   /* at init: read and check the primary properties; find the factor fix */
   void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller,
-               bool report = true, mcg::Mixing mixing = mcg::Mixing::Restitution)
+               bool report = true, mcg::Mixing mixing = mcg::Mixing::Restitution, const char *wall_id = NULL)
   {
     report_ = report;
     scaling_ = s;
@@ -77,7 +97,7 @@ class ContactTable : protected Pointers {
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
     }
-    if (fix_) fix_->register_cg_model(is_wall_, this);
+    if (fix_) fix_->register_cg_model(is_wall_, this, scaling_, wall_id);
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)

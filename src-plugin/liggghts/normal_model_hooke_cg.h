@@ -27,6 +27,8 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
  public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c) :
     NormalModelBase(lmp, hsetup, c), table_(lmp, c->is_wall()), cmb_(c),
+    wall_id_(c->is_wall() ? LIGGGHTS_MCG::wall_fix_id(hsetup) : NULL),
+    caller_(LIGGGHTS_MCG::model_caller("model hooke/cg", hsetup, c->is_wall())),
     scaling_(mcg::Scaling::Off), mixing_(mcg::Mixing::Restitution), tangential_damping_(true), limit_force_(false),
     dt_fraction_(0.1)
   {}
@@ -46,14 +48,13 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
   {
     if (!(dt_fraction_ > 0.0 && dt_fraction_ <= 1.0)) {
       char msg[200];
-      snprintf(msg, sizeof msg, "model hooke/cg: timestep_fraction must lie in (0, 1], got %g", dt_fraction_);
+      snprintf(msg, sizeof msg, "%s: timestep_fraction must lie in (0, 1], got %g", caller_.c_str(), dt_fraction_);
       error->all(FLERR, msg);
     }
     // friction scaling lives in the tangential model: stock 'history' would not apply it
     if (scaling_ == mcg::Scaling::SDSFric && cmb_->get_history_offset("mcg_tangential_history_cg") < 0)
-      error->all(FLERR, "model hooke/cg: 'scaling sds-fric' scales the friction coefficient: use 'tangential history/cg'");
-    table_.connect(registry, scaling_, dt_fraction_, cmb_->is_wall() ? "model hooke/cg (wall)" : "model hooke/cg", true,
-                   mixing_);
+      error->all(FLERR, (caller_ + ": 'scaling sds-fric' scales the friction coefficient: use 'tangential history/cg'").c_str());
+    table_.connect(registry, scaling_, dt_fraction_, caller_.c_str(), true, mixing_, wall_id_);
   }
 
   inline double stressStrainExponent() { return 1.; }
@@ -108,6 +109,8 @@ class NormalModel<HOOKE_CG> : public NormalModelBase {
  private:
   LIGGGHTS_MCG::ContactTable table_;
   ContactModelBase *cmb_;
+  const char *wall_id_;  // the wall fix's ID (NULL for the pair style)
+  std::string caller_;  // "model hooke/cg" or "model hooke/cg (wall, fix ID)": messages name it
   mcg::Scaling scaling_;
   mcg::Mixing mixing_;
   bool tangential_damping_;

@@ -30,7 +30,8 @@ template <>
 class TangentialModel<TANGENTIAL_HISTORY_CG> : public TangentialModelBase {
  public:
   TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c) :
-    TangentialModelBase(lmp, hsetup, c), table_(lmp, c->is_wall()), scaling_(mcg::Scaling::Off)
+    TangentialModelBase(lmp, hsetup, c), table_(lmp, c->is_wall()),
+    caller_(LIGGGHTS_MCG::model_caller("tangential history/cg", hsetup, c->is_wall())), scaling_(mcg::Scaling::Off)
   {
     history_offset_ = hsetup->add_history_value("shearx", "1");
     hsetup->add_history_value("sheary", "1");
@@ -44,7 +45,7 @@ class TangentialModel<TANGENTIAL_HISTORY_CG> : public TangentialModelBase {
 
   inline void connectToProperties(PropertyRegistry &registry)
   {
-    table_.connect(registry, scaling_, 1.0, "tangential history/cg", false);
+    table_.connect(registry, scaling_, 1.0, caller_.c_str(), false);
   }
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
@@ -138,6 +139,7 @@ class TangentialModel<TANGENTIAL_HISTORY_CG> : public TangentialModelBase {
 
  private:
   LIGGGHTS_MCG::ContactTable table_;
+  std::string caller_;  // "tangential history/cg" or "... (wall, fix ID)": messages name it
   mcg::Scaling scaling_;
   int history_offset_;
 };

@@ -222,6 +222,38 @@ class BadInput(unittest.TestCase):
                                           "tangential history rolling_friction cdt scaling sds-fric\npair_coeff")
         self.fails(s + "run 0\n", "sds-fric", "history/cg")
 
+    def test_unknown_scaling_lists_the_laws(self):
+        # breaks caught: a typo in 'scaling' reported without the valid values
+        self.fails(base(law="l4") + "run 0\n", "'l4'", "'scaling' takes one of: off, l2, l3, sds, sds-fric")
+
+    def test_second_factor_fix(self):
+        # breaks caught: two fix mcg/factor under different IDs (each grew every entity)
+        self.fails(base() + "fix cg2 all mcg/factor dp 0.001\nrun 0\n", "mcg/factor", "fix cg mcg/factor is defined already")
+
+    TWO_GRAINS = ("create_atoms 1 single 0.005 0.005 0.005 units box\nset atom 1 diameter 0.004 density 2500\n"
+                  "create_atoms 1 single 0.005 0.005 0.011 units box\nset atom 2 diameter 0.004 density 2500\nrun 10\n")
+
+    def test_stock_model_with_coarse_grains(self):
+        # breaks caught: stock hooke with factor-4 grains and no zone ran unscaled, silently
+        stock = "fix m6 all property/global gamman peratomtypepair 2 1 1 1 1\n" \
+                "fix m7 all property/global gammat peratomtypepair 2 1 1 1 1\n"
+        s = base().replace("model hooke/cg tangential history/cg rolling_friction cdt scaling l2\npair_coeff",
+                           "model hooke/stiffness tangential history rolling_friction cdt\npair_coeff") + stock
+        self.fails(s + self.TWO_GRAINS, "pair_style gran's normal model is not hooke/cg", "factor 4", "unscaled")
+        s = base().replace("model hooke/cg tangential history/cg rolling_friction cdt primitive type 2 zplane 0.0 scaling l2",
+                           "model hooke/stiffness tangential history rolling_friction cdt primitive type 2 zplane 0.0") + stock
+        self.fails(s + self.TWO_GRAINS, "fix floor (wall/gran)", "normal model is not hooke/cg", "factor 4")
+
+    def test_wall_law_differs_from_pair(self):
+        # breaks caught: pair scaling l2 with wall scaling l3 (the doc says they must agree)
+        s = base().replace("zplane 0.0 scaling l2", "zplane 0.0 scaling l3")
+        self.fails(s + self.TWO_GRAINS, "fix floor (wall/gran)", "'scaling l3' differs from the pair style's 'scaling l2'")
+
+    def test_scaling_off_names_the_wall(self):
+        # breaks caught: the 'scaling off' error of a wall that did not say which wall
+        s = base().replace("zplane 0.0 scaling l2", "zplane 0.0 scaling off")
+        self.fails(s + self.TWO_GRAINS, "(wall, fix floor)", "'scaling off'", "factor 4")
+
     def test_diameter_below_primary(self):
         s = base() + "create_atoms 1 single 0.005 0.005 0.005 units box\nset atom 1 diameter 0.0008 density 2500\nrun 0\n"
         self.fails(s, "mcg/factor", "below the primary diameter", "atom 1")

@@ -641,6 +641,20 @@ class BadInput(unittest.TestCase):
         self.fails("region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 3 every 10\n",
                    "target factor 3 cannot be reached", "factor 2")
 
+    def test_zone_that_can_do_nothing(self):
+        # breaks caught: 'mcg/refine target 8' over factor-4 grains, 'mcg/coarsen target 2'
+        # over them, accepted without a word
+        s = base(lz=0.02, growth=0.015) + single(1, 0.006, 0.006, 0.005, 0.004) + \
+            "region r block INF INF INF INF INF INF units box\nfix rz all mcg/refine region r target 8 every 10\n" \
+            "fix cz all mcg/coarsen region r target 2 every 10\nrun 10\n"
+        _, out = H.run(s)
+        self.assertIn("fix rz mcg/refine: target 8 cannot refine any factor present (4 to 4)", out)
+        self.assertIn("fix cz mcg/coarsen: target 2 cannot coarsen any factor present (4 to 4)", out)
+        s = base(lz=0.02, growth=0.015) + single(1, 0.006, 0.006, 0.005, 0.004) + \
+            "region r block INF INF INF INF INF INF units box\nfix rz all mcg/refine region r target 2 every 10\nrun 10\n"
+        _, out = H.run(s)
+        self.assertNotIn("cannot refine", out)
+
     def test_bad_orientation(self):
         r = "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10 "
         self.fails(r + "orient sideways\n", "mcg/refine", "'orient' expects 'axes' or 'random'", "sideways")

@@ -1,0 +1,58 @@
+/* liggghts-mcg: do the contact models in use scale every entity's contacts?  GPL-2.0-or-later. */
+#include "mcg_model_check.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "error.h"
+#include "fix.h"
+#include "fix_wall_gran.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "pair_gran.h"
+
+namespace LIGGGHTS_MCG {
+
+using namespace LAMMPS_NS;
+
+void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
+{
+  Error *error = lmp->error;
+  char msg[500];
+  PairGran *pair = lmp->force->pair ? dynamic_cast<PairGran *>(lmp->force->pair_match("gran", 0)) : NULL;
+  if (pair && l > 0.0 && !pair->contact_match("normal", "hooke/cg")) {
+    snprintf(msg, sizeof msg,
+             "fix mcg/factor: entities with CG factor %g are present, but pair_style gran's normal model is not "
+             "hooke/cg: their contacts would be computed unscaled (use 'model hooke/cg tangential history/cg "
+             "scaling l2|l3|sds|sds-fric')", l);
+    error->all(FLERR, msg);
+  }
+  Modify *modify = lmp->modify;
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *f = modify->fix[k];
+    if (strncmp(f->style, "wall/gran", 9) != 0) continue;
+    FixWallGran *w = dynamic_cast<FixWallGran *>(f);
+    if (!w) continue;
+    if (!w->contact_match("normal", "hooke/cg")) {
+      if (l > 0.0) {
+        snprintf(msg, sizeof msg,
+                 "fix %s (%s): entities with CG factor %g are present, but this wall's normal model is not "
+                 "hooke/cg: their wall contacts would be computed unscaled (use 'model hooke/cg ... scaling' as "
+                 "the pair style does)", f->id, f->style, l);
+        error->all(FLERR, msg);
+      }
+      continue;
+    }
+    const std::map<std::string, mcg::Scaling>::const_iterator it = laws.walls.find(f->id);
+    if (laws.pair_registered && it != laws.walls.end() && it->second != laws.pair) {
+      snprintf(msg, sizeof msg,
+               "fix %s (%s): 'scaling %s' differs from the pair style's 'scaling %s': a grain must have one "
+               "stiffness and damping law against grains and walls; give both the same law",
+               f->id, f->style, mcg::scaling_name(it->second), mcg::scaling_name(laws.pair));
+      error->all(FLERR, msg);
+    }
+  }
+}
+
+}  // namespace LIGGGHTS_MCG
