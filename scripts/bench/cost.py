@@ -12,7 +12,9 @@ SPEC.json names an example and its variants, the first one being the reference:
 
 Each variant starts from a restart file of its own run at the same point of the discharge (the
 same fill left in the hopper: the ladders write a checkpoint there) and runs `window_steps`
-steps with the example's `-var cont 1`; paths are relative to the spec file. The runs are
+steps with the example's `-var cont 1` (a variant may give its own "window" in steps: the cost
+is per simulated second, so windows of different lengths compare); paths are relative to the
+spec file. The runs are
 interleaved (reference, variant 1, variant 2, ..., then again, `--reps` times) and go to a pool
 of `--jobs` workers, each pinned to a core of its own (one job per core, nothing else should run).
 
@@ -59,6 +61,7 @@ def one_run(spec_dir, example, v, window, core, keep):
     dt = float(v["dt"])
     nopen = int(v["nopen"])
     wd = tempfile.mkdtemp(prefix="mcgcost-")
+    window = int(v.get("window", window))
     tend = (step - nopen + window) * dt
     binary = os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts"))
     cmd = [binary, "-in", v.get("script", "in.%s" % example), "-echo", "none", "-log", os.path.join(wd, "log"),
@@ -148,7 +151,7 @@ def main():
                          cost_min="%.4g" % min(costs), cost_max="%.4g" % max(costs), t_n="%.4g" % tn,
                          t_n_min="%.4g" % min(ratios), t_n_max="%.4g" % max(ratios), entities="%.0f" % ents,
                          entity_step_ratio="%.4g" % model, per_entity="%.3g" % (tn / model), reps=a.reps,
-                         window_steps=window, dt=rs[0]["dt"]))
+                         window_steps=int(v.get("window", window)), dt=rs[0]["dt"]))
     print("\n%-22s %12s %10s %18s %10s %12s %10s" % ("variant", "CPU s/sim s", "t_n", "t_n range", "entities",
                                                   "N x dt ratio", "per entity"))
     for x in rows:

@@ -218,7 +218,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 
   // thermo: f_ID[1..10]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 10;
+  size_vector = 16;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;
@@ -517,7 +517,28 @@ void FixMcgFactor::post_run()
                "past their skin)", (long)growth_builds_, (long)moved_builds_);
     mcg_log_line(screen, logfile, line);
   }
+  tally_step_ = -1;
+  tally();  // collective: the audit's sums over the ranks
+  if (comm->me == 0)
+    for (int k = 0; k < 2; ++k) {
+      if (audit_all_[k].events == 0) continue;
+      char line[600];
+      audit_line(k == 0 ? "refinements" : "coarsenings", audit_all_[k], line, sizeof line);
+      mcg_log_line(screen, logfile, line);
+    }
 }
+
+/* one line of the level-change audit: what the events so far changed, summed */
+void FixMcgFactor::audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const
+{
+  auto norm = [](const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+  const double L[3] = {c.angular(0), c.angular(1), c.angular(2)};
+  snprintf(buf, n, "mcg/factor %s: %ld %s so far changed mass by %.3g kg, momentum by %.3g kg m/s, angular momentum "
+           "by %.4g kg m^2/s (spin %.4g, orbital %.4g about each event's centre of mass), kinetic energy by %.4g J "
+           "translational and %.4g J rotational",
+           id, c.events, what, c.mass, norm(c.momentum), norm(L), norm(c.spin), norm(c.orbital), c.ke_trans, c.ke_rot);
+}
+
 void FixMcgFactor::pre_neighbor()
 {
   refresh(false);
@@ -785,7 +806,10 @@ void FixMcgFactor::restore_marks()
            4 smallest factor present, 5 largest factor present, 6 entities still shrunk,
            7 refinements so far, 8 coarsenings so far, 9 largest overlap ratio of a growing
            entity at the last step (overlap / its diameter, global maximum), 10 work done by
-           growth so far [J] (elastic energy its radius increments put into contacts)
+           growth so far [J] (elastic energy its radius increments put into contacts),
+           11-13 translational and rotational kinetic energy [J] and the norm of the angular
+           momentum (spin + orbital about each event's centre of mass) [kg m^2/s] that the
+           refinements so far added, 14-16 the same for the coarsenings
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -810,6 +834,12 @@ void FixMcgFactor::tally()
   n_shrunk_ = sg[0];
   growth_work_all_ = growth_unit_ ? growth_unit_->work() : 0.0;
   overlap_ratio_all_ = sg[1];
+  double al[2 * mcg::Change::COUNT], ag[2 * mcg::Change::COUNT];
+  audit_[0].pack(al);
+  audit_[1].pack(al + mcg::Change::COUNT);
+  MPI_Allreduce(al, ag, 2 * mcg::Change::COUNT, MPI_DOUBLE, MPI_SUM, world);
+  audit_all_[0].unpack(ag);
+  audit_all_[1].unpack(ag + mcg::Change::COUNT);
   n_entities_ = n_represented_ = 0.0;
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(represented_.begin(), represented_.end(), 0.0);
@@ -846,6 +876,12 @@ double FixMcgFactor::compute_vector(int n)
     case 7: return (double)ncoarsen_;
     case 8: return overlap_ratio_all_;
     case 9: return growth_work_all_;
+    case 10: case 13: return audit_all_[n == 10 ? 0 : 1].ke_trans;
+    case 11: case 14: return audit_all_[n == 11 ? 0 : 1].ke_rot;
+    case 12: case 15: {
+      const mcg::Change &c = audit_all_[n == 12 ? 0 : 1];
+      return std::sqrt(c.angular(0) * c.angular(0) + c.angular(1) * c.angular(1) + c.angular(2) * c.angular(2));
+    }
   }
   return 0.0;
 }

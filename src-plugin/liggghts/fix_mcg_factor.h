@@ -26,6 +26,7 @@ FixStyle(mcg/factor,FixMcgFactor)
 #include "atom.h"
 #include "fix.h"
 #include "fix_property_atom.h"
+#include "audit.h"
 #include "cg_levels.h"
 #include "mcg_entities.h"
 #include "mcg_model_check.h"
@@ -109,6 +110,9 @@ class FixMcgFactor : public Fix {
   // zone fixes report what they did (global counts)
   enum class ZoneOp { Refine, Coarsen };
   void count_operations(ZoneOp op, bigint n);
+  // what each level change did to mass, momenta and kinetic energy (this rank's events;
+  // physics/audit.h); summed over the ranks when reported
+  void audit(ZoneOp op, const mcg::Change &c) { audit_[op == ZoneOp::Refine ? 0 : 1].accumulate(c); }
   // the MCG fixes report the net change of the atom count they made (global, collective)
   void count_entities(bigint net) { created_ += net; }
 
@@ -144,7 +148,10 @@ class FixMcgFactor : public Fix {
   std::vector<double> leaving_;     // tag, x, y, z, factor of atoms outside a fixed boundary
   int n_cg_models_;
   LIGGGHTS_MCG::ContactTable *pair_table_;
-  LIGGGHTS_MCG::ModelLaws laws_;  // the CG-aware models that connected, and their laws
+  LIGGGHTS_MCG::ModelLaws laws_;
+  mcg::Change audit_[2];          // refinements, coarsenings (local)
+  mcg::Change audit_all_[2];      // their sums over the ranks (tally)
+  void audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const;  // the CG-aware models that connected, and their laws
   void check_models();            // every factor present meets a hooke/cg model, one law
   bigint nrefine_, ncoarsen_;
   int tag_floor_;

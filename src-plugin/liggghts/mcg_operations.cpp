@@ -15,6 +15,7 @@
 #include "mcg_entities.h"
 #include "update.h"
 
+#include "audit.h"
 #include "pairing.h"
 #include "refine_pattern.h"
 
@@ -39,14 +40,19 @@ void refine_entity(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, int p, double
   // growth keeps I omega, so a child is born spinning (r_reg / rs)^2 faster
   const double s = l / pat.child_factor * (factor->keeps_spin() ? (r_reg / rs) * (r_reg / rs) : 1.0);
   const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
+  mcg::Change audit;  // about the parent's centre, which is the children's
+  audit.events = 1;
+  audit.add(-1.0, m, xp, v, atom->omega[p], R, xp);
   double m_left = m;
   for (int c = 0; c < pat.k; ++c) {
     const double xc[3] = {xp[0] + R * pat.pos[c][0], xp[1] + R * pat.pos[c][1], xp[2] + R * pat.pos[c][2]};
     const double mc = (c == pat.k - 1) ? m_left : m / pat.k;  // the masses add up to m exactly
     m_left -= mc;
     e.create_from(p, xc, rs, pat.child_factor, mc, v, w);
+    audit.add(1.0, mc, xc, v, w, rs, xp);
   }
   e.remove(p);
+  factor->audit(FixMcgFactor::ZoneOp::Refine, audit);
 }
 
 std::vector<double> allgather_rows(MPI_Comm world, const std::vector<double> &mine, int width, std::vector<int> &from)
@@ -172,6 +178,20 @@ int coarsen_candidates(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, const std
       v[d] = (ma * atom->v[a][d] + mb * B.v()[d]) / m;
       w[d] = (atom->omega[a][d] + B.omega()[d]) * w_scale;
     }
+    // the audit about the partners' centre of mass (b at its minimum-image place beside a)
+    double xb[3], c[3];
+    for (int d = 0; d < 3; ++d) {
+      double dx = cand[pr.second].x[d] - cand[pr.first].x[d];
+      if (box.periodic[d]) dx -= box.len[d] * std::round(dx / box.len[d]);
+      xb[d] = atom->x[a][d] + dx;
+      c[d] = (ma * atom->x[a][d] + mb * xb[d]) / m;
+    }
+    mcg::Change audit;
+    audit.events = 1;
+    audit.add(-1.0, ma, atom->x[a], atom->v[a], atom->omega[a], atom->radius[a], c);
+    audit.add(-1.0, mb, xb, B.v(), B.omega(), radius[pr.second], c);
+    audit.add(1.0, m, xg, v, w, rg, c);
+    factor->audit(FixMcgFactor::ZoneOp::Coarsen, audit);
     e.create_merged(a, rb, xg, rg, l, v, w);
     e.remove(a);
     ++made;

@@ -107,6 +107,18 @@ fix skew all ave/time 1 1 1 c_skew file skew.txt
                     self.check(rule, 0.015, l, k)
 
 
+AUDIT = 'print "MCG audit $(f_cg[11]) $(f_cg[12]) $(f_cg[13]) $(f_cg[14]) $(f_cg[15]) $(f_cg[16])"\n'
+
+
+def audit_line(out, what):
+    """the run-end audit line of fix mcg/factor for 'refinements' or 'coarsenings' (last one)"""
+    lines = [l for l in out.splitlines() if ("%s so far changed mass by" % what) in l]
+    if not lines:
+        raise KeyError("no audit line for %s" % what)
+    w = lines[-1].replace(",", " ").split()
+    return dict(mass=float(w[w.index("mass") + 2]), momentum=float(w[w.index("momentum") + 2]))
+
+
 class SpinThroughGrowth(unittest.TestCase):
     """The spin rules of the paper at the regular size, I omega constant while growing."""
 
@@ -117,10 +129,29 @@ class SpinThroughGrowth(unittest.TestCase):
 
     def refined_spinning_grain(self, kw):
         s = empty_space("relax", 0.015, **kw) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
-        s += REFINE_ALL
+        s += REFINE_ALL + AUDIT
         wd, out = H.run(s)
         a = state(out, "after")
         self.assertEqual(a["n"], 8)
+        # the audit of the refinement (break caught: a wrong sign, a missing child, spin or
+        # orbital terms mixed up): against closed forms. The paper's rule at the regular size
+        # halves the spin angular momentum (8 children of l = 1 at 2 omega) and keeps the
+        # rotational energy; born at (2 - sqrt 3) of their regular radius with I omega
+        # kept, the children hold (r_reg / r_start)^2 = 1 / (2 - sqrt 3)^2 times the parent's
+        # rotational energy at birth, which their growth removes
+        ke_t, ke_r, dl, c_t, c_r, c_l = H.marked(out, "audit")
+        lz_p = 0.4 * 8 * MP * DP ** 2 * 100.0
+        ke_p = 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
+        self.assertEqual(ke_t, 0.0)
+        self.assertAlmostEqual(dl / lz_p, 0.5, delta=1e-9)
+        # start radius / parent radius: 1 - sqrt(3) g / 2, children at +-g d/2 (g = 1 + 1e-9, the
+        # pattern's sibling clearance, physics/refine_pattern.h)
+        rs = 1.0 - math.sqrt(3.0) * 0.5 * (1.0 + 1e-9)
+        self.assertAlmostEqual(ke_r / ke_p, (0.5 / rs) ** 2 - 1.0, delta=1e-9)
+        self.assertEqual((c_t, c_r, c_l), (0.0, 0.0, 0.0))
+        al = audit_line(out, "refinements")
+        self.assertLess(abs(al["mass"]), 1e-15 * 8 * MP)
+        self.assertEqual(al["momentum"], 0.0)
         self.assertEqual(a["shrunk"], 0)
         tr = H.read_table(os.path.join(wd, "track.txt"))
         born = [r for r in tr if r[0] >= 10]
@@ -155,8 +186,19 @@ class SpinThroughGrowth(unittest.TestCase):
 region zone block INF INF INF INF INF INF units box
 fix coa all mcg/coarsen region zone target $(2^(1/3)) every 10
 run 3000
-""" + STATE.format(tag="after")
+""" + STATE.format(tag="after") + AUDIT
         wd, out = H.run(s)
+        # the audit of the merge, against closed forms: at rest, no translation; the paper's
+        # rule w = (w1 + w2) / (2 cbrt 2) at the regular radius cbrt(2) r gives the grain
+        # cbrt(2) times the pair's spin angular momentum (it creates angular momentum) and the
+        # pair's rotational energy; born at r with I omega kept, cbrt(4) times that energy
+        ke_t, ke_r, dl, c_t, c_r, c_l = H.marked(out, "audit")
+        l_pair = 2 * 0.4 * MP * (0.5 * DP) ** 2 * 100.0
+        ke_pair = 2 * 0.5 * 0.4 * MP * (0.5 * DP) ** 2 * 100.0 ** 2
+        self.assertEqual((ke_t, ke_r, dl), (0.0, 0.0, 0.0))
+        self.assertEqual(c_t, 0.0)
+        self.assertAlmostEqual(c_l / l_pair, 2 ** (1 / 3.0) - 1.0, delta=1e-9)
+        self.assertAlmostEqual(c_r / ke_pair, 4 ** (1 / 3.0) - 1.0, delta=1e-9)
         a = state(out, "after")
         self.assertEqual(a["n"], 1)
         self.assertEqual(a["ncoa"], 1)

@@ -4,6 +4,7 @@ the top of the 67.2 mm cone), MCG 8/4/2 at both zone placements and MCG 16/8/4, 
 checkpointed stretches.
 
   validation/conical_hopper/run_paper.py [--np 2] [--tend 1.0] [--only NAME ...] [--nice 10]
+  validation/conical_hopper/run_paper.py --reference   (the CG l = 2 bed for the cost protocol)
   validation/conical_hopper/run_paper.py --collect
 
 Each variant runs in paper_runs/<name>/ (not committed: restart files); 8/4/2 (1) and (2) share
@@ -44,9 +45,18 @@ VARIANTS = {
     "mcg1684": ("MCG 16/8/4", 16, 0.025, 0.01, -0.208, 0.004),
 }
 COMMON = dict(size="paper", mode="mcg", dt=DT, tfill=TFILL)
+# the reference CG l = 2 at the paper's size (about 1.06e6 grains), for the cost protocol only:
+# built on a lattice and settled for 0.01 s (a poured fill would take 0.3 s of 1.06e6 grains)
+REF_TFILL = 0.01
+REF_VARS = dict(size="paper", mode="cg", l=2, dt=DT, tfill=REF_TFILL, fill="lattice")
 
 
 def run(args):
+    if args.reference:
+        d = os.path.join(RUNS, "cg2_lattice")
+        print("cg2: lattice bed at l = 2 in %s" % os.path.relpath(d, ROOT), flush=True)
+        longrun.fill(EXAMPLE, d, "in.conical_hopper", REF_VARS, args.np, args.nice)
+        return
     for name in args.only or list(VARIANTS):
         label, l, z1, z2, _, _ = VARIANTS[name]
         fill_dir = os.path.join(RUNS, "fill_l%d" % l)
@@ -132,6 +142,8 @@ def main():
     ap.add_argument("--only", nargs="*", choices=list(VARIANTS))
     ap.add_argument("--nice", type=int, default=0, help="run the stretches at this niceness")
     ap.add_argument("--collect", action="store_true")
+    ap.add_argument("--reference", action="store_true",
+                    help="build the CG l = 2 bed at the paper's size on a lattice (for the cost protocol)")
     a = ap.parse_args()
     collect(a) if a.collect else run(a)
 
