@@ -45,13 +45,14 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
   if (random_ && !seed_) seed_ = 5489;  // a fixed default: runs are reproducible
 }
 
-/* a grain that is still growing waits until it has its regular size: the sibling-free
-   pattern is laid out on the regular radius */
 bool FixMcgRefine::acts_on_factor(double l) const { return l > target_ * (1.0 + mcg::TARGET_TOL); }
 
 bool FixMcgRefine::wants(int i) const
 {
-  return factor_->factor()[i] > target_ * (1.0 + mcg::TARGET_TOL) && atom->radius[i] >= factor_->regular_radius(i) * (1.0 - mcg::GROWN_TOL);
+  // a grain still growing is refined too, its pattern laid out on its current radius (the
+  // children start inside its current sphere: no overlap it did not have), so that no coarse
+  // grain passes a zone unrefined while it grows
+  return factor_->factor()[i] > target_ * (1.0 + mcg::TARGET_TOL);
 }
 
 int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)

@@ -35,10 +35,15 @@ void refine_entity(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, int p, double
   const double xp[3] = {atom->x[p][0], atom->x[p][1], atom->x[p][2]};
   const double v[3] = {atom->v[p][0], atom->v[p][1], atom->v[p][2]};
   const double r_reg = 0.5 * pat.child_factor * factor->primary_diameter(atom->type[p]);
+  // the pattern is laid out at the parent's current radius R: a parent still growing (shrunk)
+  // gives children that start smaller, inside its current sphere (no new overlap)
   const double rs = std::min(pat.start_radius * R, r_reg);
-  // the paper's spin rule (omega l_parent / l_child) holds at the child's regular size;
-  // growth keeps I omega, so a child is born spinning (r_reg / rs)^2 faster
-  const double s = l / pat.child_factor * (factor->keeps_spin() ? (r_reg / rs) * (r_reg / rs) : 1.0);
+  // the paper's spin rule (omega l_parent / l_child) holds at the regular sizes; growth keeps
+  // I omega, so a shrunk parent spins (R_reg / R)^2 faster than it will at its regular size,
+  // and a child is born spinning (r_reg / rs)^2 faster than it will once grown
+  const double R_reg = factor->regular_radius(p);
+  const double s = l / pat.child_factor *
+                   (factor->keeps_spin() ? (r_reg / rs) * (r_reg / rs) * (R / R_reg) * (R / R_reg) : 1.0);
   const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
   mcg::Change audit;  // about the parent's centre, which is the children's
   audit.events = 1;

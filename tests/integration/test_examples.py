@@ -62,10 +62,9 @@ class ConicalHopper(unittest.TestCase):
         rows = H.read_table(os.path.join(out, "discharge.txt"))
         self.assertGreater(rows[-1][1], 1e-5, "nothing discharged")
         self.assertGreater(rows[-1][3], 100, "nothing refined")
-        # the last snapshot: everything in the orifice tube (z < 0.01 m) is at l = 2 but for a
-        # few l = 4 grains still growing: a growing grain waits for its regular size before it
-        # is refined (fix mcg/refine), and these low zones leave a child born at z1 little
-        # time for it; no grain at its regular size passes a zone unrefined
+        # the last snapshot: everything in the orifice tube (z < 0.01 m) is at l = 2. A grain
+        # still growing is refined too (break caught: a growing l = 4 grain that waited for its
+        # regular size crossed the zones unrefined, 3 of 2,850 in the tube before)
         snaps = sorted((f for f in os.listdir(out) if f.startswith("snap.")), key=lambda f: int(f.split(".")[1]))
         lines = open(os.path.join(out, snaps[-1])).read().splitlines()
         k = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
@@ -73,12 +72,7 @@ class ConicalHopper(unittest.TestCase):
         atoms = [dict(zip(cols, map(float, l.split()))) for l in lines[k + 1:]]
         tube = [a for a in atoms if a["z"] < 0.01]
         self.assertGreater(len(tube), 10)
-        self.assertIn(2.0, set(a["f_cgFactor"] for a in tube))
-        waiting = [a for a in tube if a["f_cgFactor"] != 2.0]
-        self.assertEqual(set(a["f_cgFactor"] for a in waiting) - {4.0}, set(), "an l = 8 grain in the tube")
-        for a in waiting:
-            self.assertLess(a["radius"], 0.5 * a["f_cgFactor"] * 160e-6 * (1.0 - 1e-5), "a grown l = 4 grain in the tube")
-        self.assertLess(len(waiting), 0.01 * len(tube))
+        self.assertEqual(set(a["f_cgFactor"] for a in tube), {2.0}, "a coarse grain in the orifice tube")
         # mass balance: the mass at the opening = the mass left (every entity has its full
         # mass l^3 m_p, shrunk or not) + the mass counted through the outlet. An entity that
         # has crossed the outlet plane is counted at once and deleted at the next neighbour
