@@ -54,6 +54,7 @@ mcg_integration_test(mcg.bad_input test_mcg BadInput)
 # the rectangular hopper example (the README's main example), as a smoke test
 mcg_integration_test(example.rectangular_hopper test_examples RectangularHopper)
 mcg_integration_test(example.conical_hopper test_examples ConicalHopper)
+mcg_integration_test(example.checkpoints test_examples Checkpoints)
 mcg_integration_test(mcg.inheritance test_mcg Inheritance)
 mcg_integration_test(mcg.residence test_mcg Residence)
 mcg_integration_test(mcg.outlet test_mcg Outlet)

@@ -2,7 +2,7 @@
 from its last checkpoint when the driver is started again.
 
 A run lives in a folder of its own (`out`): restart/ holds the example's checkpoints
-(conical.<step>.restart, written every `ckpt` s of discharge by the example's `-var ckpt`),
+(<name>.<step>.restart, written every `ckpt` s of discharge by the example's `-var ckpt`),
 discharge.txt and levels.txt the records, and segments.csv one row per stretch (steps, wall
 and loop time, ranks, revision, machine). Several variants can share one fill: the fill is a
 run of its own with `-var fillonly 1`, whose restart/open.restart every variant starts from.
@@ -10,6 +10,9 @@ run of its own with `-var fillonly 1`, whose restart/open.restart every variant 
     from mcgtools import longrun
     longrun.fill(example_dir, fill_dir, script, vars, np_)
     longrun.advance(example_dir, run_dir, script, vars, np_, start=open_restart, tend=1.0)
+
+Runs that must all use one binary while the checkout moves on set LIGGGHTS_BIN to a copy of it
+and MCG_BIN_REVISION to the revision it was built at (recorded in segments.csv).
 """
 import csv
 import glob
@@ -21,6 +24,12 @@ import time
 from .mpi import mpi_launcher
 from .revision import git_revision, machine
 
+def _revision():
+    """the revision the binary was built at: MCG_BIN_REVISION when the runs use a binary kept
+    aside (LIGGGHTS_BIN), else this checkout's"""
+    return os.environ.get("MCG_BIN_REVISION") or git_revision(_root())
+
+
 SEGMENT_FIELDS = ["segment", "from_step", "to_step", "steps", "ranks", "wall_s", "loop_s", "cpu_s",
                   "revision", "machine"]
 
@@ -28,7 +37,7 @@ SEGMENT_FIELDS = ["segment", "from_step", "to_step", "steps", "ranks", "wall_s",
 def checkpoints(run_dir):
     """(step, path) of the run's checkpoints, oldest first"""
     out = []
-    for p in glob.glob(os.path.join(run_dir, "restart", "conical.*.restart")):
+    for p in glob.glob(os.path.join(run_dir, "restart", "*.restart")):
         m = re.search(r"\.(\d+)\.restart$", p)
         if m:
             out.append((int(m.group(1)), p))
@@ -111,7 +120,7 @@ def fill(example_dir, fill_dir, script, variables, np_, nice=0):
                                    steps=sum(s for _, s in loops), ranks=np_, wall_s="%.1f" % wall,
                                    loop_s="%.1f" % sum(t for t, _ in loops),
                                    cpu_s="%.1f" % (np_ * sum(t for t, _ in loops)),
-                                   revision=git_revision(_root()), machine=machine()))
+                                   revision=_revision(), machine=machine()))
     return opened
 
 
@@ -141,7 +150,7 @@ def advance(example_dir, run_dir, script, variables, np_, start, nopen, dt, tend
     _record_segment(run_dir, dict(segment=seg, from_step=step, to_step=step + done, steps=done, ranks=np_,
                                   wall_s="%.1f" % wall, loop_s="%.1f" % sum(t for t, _ in loops),
                                   cpu_s="%.1f" % (np_ * sum(t for t, _ in loops)),
-                                  revision=git_revision(_root()), machine=machine()))
+                                  revision=_revision(), machine=machine()))
     if rc != 0:
         raise RuntimeError("stretch %d in %s stopped (rc %d): see stdout.%d.txt there" % (seg, run_dir, rc, seg))
     return (step + done - nopen) * dt

@@ -8,8 +8,8 @@ import unittest
 
 import mcg_harness as H
 
-def run_example(name, var, timeout):
-    out = tempfile.mkdtemp(prefix="mcg%s-" % name.split("_")[0])
+def run_example(name, var, timeout, out=None):
+    out = out or tempfile.mkdtemp(prefix="mcg%s-" % name.split("_")[0])
     cmd = ["stdbuf", "-o0", H.binary(), "-in", "in." + name, "-echo", "none", "-log", os.path.join(out, "log"),
            "-var", "out", out]
     for k, v in zip(var[::2], var[1::2]):
@@ -19,8 +19,8 @@ def run_example(name, var, timeout):
     return out, p.stdout.decode(errors="replace")
 
 
-def hopper(*var, timeout=900):
-    return run_example("rectangular_hopper", var, timeout)
+def hopper(*var, timeout=900, out=None):
+    return run_example("rectangular_hopper", var, timeout, out)
 
 
 def conical(*var, timeout=900):
@@ -47,6 +47,31 @@ class RectangularHopper(unittest.TestCase):
                 self.assertNotIn("Setting up run", text)
         _, text = hopper("mode", "cg", "l", "6", "tend", "0.001", timeout=600)
         self.assertIn("expect choking", text)
+
+
+class Checkpoints(unittest.TestCase):
+    def test_continued_run_gives_the_same_records(self):
+        """-var ckpt writes checkpoints, -var cont 1 goes on from one (mcgtools/longrun.py runs
+        the long validations so). Break caught: a continued run that restarts the clock of
+        discharge.txt, refills the hopper, or loses the outlet's count. A uniform-CG l = 6
+        hopper: the continued records equal the uninterrupted run's in time, mass and
+        entities (the kinetic energy only to its scatter: LIGGGHTS rebuilds lists at a restart)"""
+        from mcgtools import longrun
+        out, text = hopper("mode", "cg", "l", "6", "tend", "0.08", "ckpt", "0.04", timeout=300)
+        self.assertNotIn("ERROR", text)
+        full = H.read_table(os.path.join(out, "discharge.txt"))
+        step, restart = longrun.checkpoints(out)[0]
+        dt = 3.2e-6 * 6
+        t_ck = (step - round(0.25 / dt)) * dt
+        self.assertTrue(0.0 < t_ck < 0.08, t_ck)  # restart files come at multiples of the interval in steps
+        longrun.truncate_records(out, t_ck)
+        self.assertLess(len(H.read_table(os.path.join(out, "discharge.txt"))), len(full))
+        _, text = hopper("mode", "cg", "l", "6", "tend", "0.08", "ckpt", "0.04", "cont", "1", "restartfile", restart,
+                         timeout=300, out=out)
+        self.assertNotIn("ERROR", text)
+        cont = H.read_table(os.path.join(out, "discharge.txt"))
+        self.assertEqual([r[:3] for r in cont], [r[:3] for r in full])
+        self.assertGreater(full[-1][1], 0.0, "nothing discharged")
 
 
 class ConicalHopper(unittest.TestCase):
