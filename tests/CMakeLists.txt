@@ -30,13 +30,8 @@ mcg_integration_test(factor.insertion test_factor Factor)
 mcg_integration_test(factor.bad_input test_factor BadInput)
 mcg_integration_test(contact.pile_at_rest test_factor Pile)
 
-# the README's example, as a smoke test (short settling time)
-add_test(NAME example.mixed_bed
-         COMMAND ${CMAKE_SOURCE_DIR}/scripts/run-example mixed_bed ctest -- -var tsettle 0.03 -var trest 0.01 -echo none
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(example.mixed_bed PROPERTIES ENVIRONMENT "LIGGGHTS_BIN=$<TARGET_FILE:liggghts>"
-                     LABELS example TIMEOUT 900 PASS_REGULAR_EXPRESSION "MCG entities [0-9]+ represented [0-9]+"
-                     FAIL_REGULAR_EXPRESSION "ERROR")
+# the README's mixed-bed example at a short settling time: counts and an energy bound
+mcg_integration_test(example.mixed_bed test_examples MixedBed)
 
 # multi-level coarse graining: zones, growth, conservation, hard cases
 mcg_integration_test(mcg.refine_dense_bed test_mcg RefineDenseBed)

@@ -64,8 +64,10 @@ class PackedBed(unittest.TestCase):
         # kinematic p: dp/dz = rho * (p10 - p4) / (6 cells * 4 mm)
         grad = RHO * (layer_mean(p, 5, 5, 4) - layer_mean(p, 5, 5, 10)) / 0.024
         expect = ergun_gradient(1 - math.pi / 6, 1e-3, U)
-        print("U %.3g m/s: dp/dz %.5g Pa/m, Ergun %.5g Pa/m, ratio %.4f" % (U, grad, expect, grad / expect))
-        self.assertLess(abs(grad / expect - 1), 0.05)
+        print("U %.3g m/s: dp/dz %.5g Pa/m, Ergun %.5g Pa/m, ratio %.5f" % (U, grad, expect, grad / expect))
+        # measured within 0.02 %: a drag law off by a few per cent (a wrong porosity exponent,
+        # d_g for d_p) fails
+        self.assertLess(abs(grad / expect - 1), 0.005)
         rep = C.coupling_report(out)
         # void fraction conservation: sum (1 - eps) V = particle volume (no clipping, all inside)
         self.assertLess(abs(rep["solid"] / rep["particles"] - 1), 1e-10)

@@ -49,6 +49,28 @@ class RectangularHopper(unittest.TestCase):
         self.assertIn("expect choking", text)
 
 
+class MixedBed(unittest.TestCase):
+    def test_settling_bed_counts_and_energy(self):
+        """the README's mixed bed (factors 1 and 2 of a 1 mm primary) at a short settling
+        time. Breaks caught: a factor not taken from the diameter (the level set), primaries
+        not counted as l^3 per entity, a scaling that injects energy (the kinetic energy is
+        bounded by the potential energy the bed can have released: M g times the box height)"""
+        out, text = run_example("mixed_bed", ("tsettle", "0.03", "trest", "0.01"), 600)
+        self.assertNotIn("ERROR", text)
+        w = [l for l in text.splitlines() if l.startswith("MCG entities ")][-1].split()
+        n, rep, ke, rke = float(w[2]), float(w[4]), float(w[6]), float(w[8])
+        l1, n1, l2, n2, mass = H.marked(text, "levels")
+        self.assertEqual(sorted((l1, l2)), [1.0, 2.0])
+        self.assertEqual(n1 + n2, n)
+        self.assertEqual(rep, n1 * l1 ** 3 + n2 * l2 ** 3)
+        self.assertGreater(min(n1, n2), 100)
+        # mass: each entity l^3 primaries of 2500 kg/m^3, 1 mm
+        mp = 2500 * math.pi / 6 * 1e-3 ** 3
+        self.assertLess(abs(mass - rep * mp), 1e-12 * mass)
+        self.assertGreaterEqual(ke, 0.0)
+        self.assertLess(ke + rke, mass * 9.81 * 0.04)
+
+
 class Checkpoints(unittest.TestCase):
     def test_continued_run_gives_the_same_records(self):
         """-var ckpt writes checkpoints, -var cont 1 goes on from one (mcgtools/longrun.py runs

@@ -166,3 +166,52 @@ TEST(Scaling, DashpotStability)
   EXPECT_DOUBLE_EQ(dashpot_stability(2.0, 1.0, 1.0), 2.0);
   EXPECT_LT(dashpot_stability(gamma_from_restitution(1000.0, 6.5e-7, 0.9), 6.5e-7, 3.2e-6), 0.02);
 }
+
+namespace {
+// a head-on linear spring-dashpot collision integrated directly (RK4, 2e5 steps per
+// undamped half period): overlap x, m x'' = -k x - gamma x', from x = 0, x' = v until x = 0
+// again. Returns the exit speed ratio, the contact duration and the largest overlap
+struct Measured {
+  double e, tc, xmax;
+};
+Measured integrate_collision(double k, double m, double gamma, double v)
+{
+  const double h = M_PI * std::sqrt(m / k) / 2e5;
+  double x = 0.0, u = v, t = 0.0, xmax = 0.0;
+  auto acc = [&](double xx, double uu) { return (-k * xx - gamma * uu) / m; };
+  while (true) {
+    const double k1x = u, k1u = acc(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
+    const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    if (xn <= 0.0 && t > 0.0) {  // the exit, interpolated within the step
+      const double f = x / (x - xn);
+      return {-(u + f * (un - u)) / v, t + f * h, xmax};
+    }
+    x = xn;
+    u = un;
+    t += h;
+    xmax = std::max(xmax, x);
+  }
+}
+}  // namespace
+
+// the header's damping, collision time and overlap against a direct integration of the
+// equation of motion (independent of its closed forms): a wrong factor in gamma (2 sqrt(m k)),
+// in t_c or in the overlap fails
+TEST(Scaling, DashpotAgainstIntegratedCollision)
+{
+  for (double e : {0.3, 0.8, 0.9})
+    for (double l : {1.0, 2.0, 4.0})
+      for (Scaling s : {Scaling::L2, Scaling::L3}) {
+        const ContactParams g = same_factor(P, l, s);
+        const double m = meff_of(l), v = 0.7;
+        const double gamma = gamma_from_restitution(g.kn, m, e);
+        const Measured r = integrate_collision(g.kn, m, gamma, v);
+        EXPECT_NEAR(r.e, e, 1e-7) << "l " << l;
+        EXPECT_NEAR(r.tc, collision_time(g.kn, m, e), 1e-7 * r.tc) << "l " << l;
+        EXPECT_NEAR(r.xmax, max_overlap(g.kn, m, e, v), 1e-7 * r.xmax) << "l " << l;
+      }
+}
