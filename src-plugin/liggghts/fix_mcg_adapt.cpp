@@ -141,6 +141,8 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
 void FixMcgAdapt::init()
 {
   FixMcgZone::init();
+  factor_->announce_level(ladder_.finest());  // the time step is checked for both ends at setup
+  factor_->announce_level(ladder_.coarsest());
   const int k = modify->find_fix(mesh_id_.c_str());
   char msg[300];
   if (k < 0 || !dynamic_cast<FixMeshSurface *>(modify->fix[k])) {

@@ -264,6 +264,7 @@ int FixMcgFactor::setmask()
 
 void FixMcgFactor::init()
 {
+  announced_.clear();  // the MCG fixes (defined after this one) announce their levels in their init
   fix_factor_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
   outlets_.clear();

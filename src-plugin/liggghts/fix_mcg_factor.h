@@ -116,6 +116,10 @@ class FixMcgFactor : public Fix {
   // the MCG fixes report the net change of the atom count they made (global, collective)
   void count_entities(bigint net) { created_ += net; }
 
+  // factors the MCG fixes will create (zone targets, adapt's ladder ends), announced at their
+  // init: the contact models check the time step for them at the start of the run
+  void announce_level(double l) { announced_.push_back(l); }
+  const std::vector<double> &announced_levels() const { return announced_; }
   // a contact model with 'scaling off' accepts factor 1 only: checked whenever levels appear
   void require_unit_factor(const char *caller) { unit_only_caller_ = caller; }
 
@@ -150,6 +154,7 @@ class FixMcgFactor : public Fix {
   LIGGGHTS_MCG::ContactTable *pair_table_;
   LIGGGHTS_MCG::ModelLaws laws_;
   mcg::Change audit_[2];          // refinements, coarsenings (local)
+  std::vector<double> announced_;  // levels the MCG fixes will create (cleared at init)
   mcg::Change audit_all_[2];      // their sums over the ranks (tally)
   void audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const;  // the CG-aware models that connected, and their laws
   void check_models();            // every factor present meets a hooke/cg model, one law

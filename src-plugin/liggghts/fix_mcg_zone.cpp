@@ -103,6 +103,7 @@ void FixMcgZone::init()
   if (factor_->cg_models() == 0)
     error->fix_error(FLERR, this, "needs a CG-aware contact model: 'model hooke/cg' in pair_style gran (and the walls)");
   levels_checked_ = -1;
+  if (target_ > 0.0) factor_->announce_level(target_);  // the time step is checked for it at setup
 }
 
 bool FixMcgZone::inside(const double *x)

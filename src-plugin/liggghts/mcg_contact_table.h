@@ -207,40 +207,60 @@ class ContactTable : protected Pointers {
   }
 
   /* shortest undamped collision time pi sqrt(m_eff / kn) over every pair of levels and
-     types present, of the lightest entities of each (a wall: the entity's own set, m_eff = m).
+     types present, of the lightest entities of each (a wall: the entity's own set, m_eff = m),
+     and over the levels the MCG fixes announced (zone targets, adapt's ladder ends) that are not
+     present yet, with the masses of a present level of the type scaled by (l / l_present)^3:
+     a time step too long for a level a zone will make is found at the start of the run.
      Mixed pairs count: under l3 and SDS a 1 / 4 contact is 4 x shorter than a 1 / 1 one. */
-  void check_timestep(const std::vector<double> &f)
+  void check_timestep(const std::vector<double> &present)
   {
+    std::vector<double> f(present);
+    for (double l : fix_->announced_levels()) {
+      bool known = false;
+      for (double g : f) known = known || std::fabs(g - l) <= mcg::FACTOR_TOL * l;
+      if (!known) f.push_back(l);
+    }
+    const int n = (int)f.size();
+    auto mass = [&](int type, int a) -> double {
+      if (a < nlev_) return fix_->min_mass(type, a);
+      for (int k = 0; k < nlev_; ++k) {
+        const double m = fix_->min_mass(type, k);
+        if (m > 0.0) return m * std::pow(f[a] / f[k], 3);
+      }
+      return 0.0;
+    };
     double tmin = 0.0, stab = 0.0;
     int amin = -1, bmin = -1, imin = 0, jmin = 0, sa = -1, sb = -1, si = 0, sj = 0;
     const double dt = update->dt;
-    for (int a = 0; a < nlev_; ++a)
-      for (int b = is_wall_ ? a : 0; b < (is_wall_ ? a + 1 : nlev_); ++b)
+    for (int a = 0; a < n; ++a)
+      for (int b = is_wall_ ? a : 0; b < (is_wall_ ? a + 1 : n); ++b)
         for (int i = 1; i < nt1_; ++i)
           for (int j = 1; j < nt1_; ++j) {
             if (!is_wall_ && (b < a || (a == b && j < i))) continue;  // each unordered pair once
-            const double mi = fix_->min_mass(i, a);
-            const double mj = is_wall_ ? mi : fix_->min_mass(j, b);
+            const double mi = mass(i, a);
+            const double mj = is_wall_ ? mi : mass(j, b);
             if (mi <= 0.0 || mj <= 0.0) continue;
             const double meff = is_wall_ ? mi : mi * mj / (mi + mj);
             const mcg::ContactParams p = mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_);
             if (p.kn <= 0.0) continue;
             const double tc = mcg::undamped_collision_time(p.kn, meff);
             if (amin < 0 || tc < tmin) { tmin = tc; amin = a; bmin = b; imin = i; jmin = j; }
-            const mcg::ContactCoeffs &c = tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j];
+            // the coefficients as build() makes them (the table's, for levels present)
+            const mcg::ContactCoeffs c = mcg::mixed_coeffs(primary_[i * nt1_ + j], f[a], f[b], scaling_, mixing_,
+                                                           is_wall_ ? 0.0 : mi, is_wall_ ? 0.0 : mj);
             const double st = mcg::dashpot_stability(c.cn * std::sqrt(meff), meff, dt);
             if (sa < 0 || st > stab) { stab = st; sa = a; sb = b; si = i; sj = j; }
           }
     if (amin < 0) return;
     if (stab >= 2.0) {
-      char pairname[160], msg[400];
+      char pairname[200], msg[400];
       name_pair(pairname, sizeof pairname, f, sa, sb, si, sj);
       snprintf(msg, sizeof msg, "%s: the dashpot of the contact %s is unstable at dt %g: gamma dt / m_eff = %.3g >= 2; "
                "reduce the time step", caller_, pairname, dt, stab);
       error->all(FLERR, msg);
     }
     if (comm->me != 0) return;
-    char pairname[160];
+    char pairname[200];
     name_pair(pairname, sizeof pairname, f, amin, bmin, imin, jmin);
     char msg[400];
     snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s (%s), dt/t_c = %.3g", caller_,
@@ -260,12 +280,15 @@ class ContactTable : protected Pointers {
     }
   }
 
+  /* a level index at or past nlev_ is one announced by an MCG fix, not present yet */
   void name_pair(char *buf, size_t n, const std::vector<double> &f, int a, int b, int i, int j) const
   {
+    const char *ea = a >= nlev_ ? " (to be made by a zone)" : "";
+    const char *eb = b >= nlev_ ? " (to be made by a zone)" : "";
     if (is_wall_)
-      snprintf(buf, n, "factor %.4g with a wall, types %d-%d", f[a], i, j);
+      snprintf(buf, n, "factor %.4g%s with a wall, types %d-%d", f[a], ea, i, j);
     else
-      snprintf(buf, n, "factors %.4g / %.4g, types %d-%d", f[a], f[b], i, j);
+      snprintf(buf, n, "factors %.4g%s / %.4g%s, types %d-%d", f[a], ea, f[b], eb, i, j);
   }
 
   bool is_wall_, report_;

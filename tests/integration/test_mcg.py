@@ -655,6 +655,17 @@ class BadInput(unittest.TestCase):
         _, out = H.run(s)
         self.assertNotIn("cannot refine", out)
 
+    def test_timestep_checked_for_zone_targets(self):
+        # breaks caught: the time step checked only once a zone has made its level. A factor-4
+        # grain far from a zone with target 1: l2 collision time of two l = 1 grains 7.1e-5 s,
+        # dt 2e-5 s is fine for l = 4 but not for the l = 1 the zone will make
+        s = base(lz=0.02, growth=0.015, dt=2e-5) + single(1, 0.006, 0.006, 0.012, 0.004) + \
+            "region r block INF INF INF INF INF 0.001 units box\nfix rz all mcg/refine region r target 1 every 10\nrun 10\n"
+        _, out = H.run(s)
+        self.assertIn("time step 2e-05 exceeds 0.1 of the shortest collision time", out)
+        self.assertIn("(to be made by a zone)", out)
+        self.assertNotIn("refinements so far changed", out)  # nothing was refined yet
+
     def test_bad_orientation(self):
         r = "region r block INF INF INF INF INF INF units box\nfix f all mcg/refine region r target 1 every 10 "
         self.fails(r + "orient sideways\n", "mcg/refine", "'orient' expects 'axes' or 'random'", "sideways")
