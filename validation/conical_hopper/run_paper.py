@@ -46,16 +46,34 @@ VARIANTS = {
 }
 COMMON = dict(size="paper", mode="mcg", dt=DT, tfill=TFILL)
 # the reference CG l = 2 at the paper's size (about 1.06e6 grains), for the cost protocol only:
-# built on a lattice and settled for 0.01 s (a poured fill would take 0.3 s of 1.06e6 grains)
+# built on a lattice, settled for 0.01 s and discharged for 0.01 s (a poured fill would take
+# 0.3 s of 1.06e6 grains)
 REF_TFILL = 0.01
+REF_FLOW = 0.01
 REF_VARS = dict(size="paper", mode="cg", l=2, dt=DT, tfill=REF_TFILL, fill="lattice")
 
 
 def run(args):
+    if args.reference_small:
+        # the reduced size's CG l = 2 (poured, as the ladder's reference) to 0.1 s of discharge:
+        # its cost per grain and step in a flowing state, for the paper-size estimate
+        d = os.path.join(RUNS, "cg2_small_fill")
+        var = dict(size="small", mode="cg", l=2, dt=DT, tfill=0.2)
+        opened = longrun.fill(EXAMPLE, d, "in.conical_hopper", var, args.np, args.nice)
+        t = longrun.advance(EXAMPLE, os.path.join(RUNS, "cg2_small"), "in.conical_hopper", dict(var, ckpt=0.05),
+                            args.np, opened, int(round(0.2 / DT)), DT, 0.1, args.nice)
+        print("cg2 small: discharged for %.3f s" % t, flush=True)
+        return
     if args.reference:
         d = os.path.join(RUNS, "cg2_lattice")
         print("cg2: lattice bed at l = 2 in %s" % os.path.relpath(d, ROOT), flush=True)
-        longrun.fill(EXAMPLE, d, "in.conical_hopper", REF_VARS, args.np, args.nice)
+        opened = longrun.fill(EXAMPLE, d, "in.conical_hopper", REF_VARS, args.np, args.nice)
+        # then REF_FLOW s of discharge, so that the timed window sees the orifice flowing (the
+        # neighbour builds of a flowing bed; the settled lattice alone is cheaper per step)
+        run_dir = os.path.join(RUNS, "cg2_flow")
+        t = longrun.advance(EXAMPLE, run_dir, "in.conical_hopper", dict(REF_VARS, ckpt=REF_FLOW), args.np, opened,
+                            int(round(REF_TFILL / DT)), DT, REF_FLOW, args.nice)
+        print("cg2: discharged for %.3f s" % t, flush=True)
         return
     for name in args.only or list(VARIANTS):
         label, l, z1, z2, _, _ = VARIANTS[name]
@@ -142,6 +160,8 @@ def main():
     ap.add_argument("--only", nargs="*", choices=list(VARIANTS))
     ap.add_argument("--nice", type=int, default=0, help="run the stretches at this niceness")
     ap.add_argument("--collect", action="store_true")
+    ap.add_argument("--reference-small", action="store_true",
+                    help="run the reduced size's CG l = 2 to 0.1 s of discharge (cost per grain-step in flow)")
     ap.add_argument("--reference", action="store_true",
                     help="build the CG l = 2 bed at the paper's size on a lattice (for the cost protocol)")
     a = ap.parse_args()
