@@ -114,7 +114,8 @@ def main():
         variants = [variants[0]] + [v for v in variants[1:] if v["name"] in a.only]
     print("cost protocol: %s, %d variants, window %d steps, %d repetitions, %d job(s) at once, one per core"
           % (spec["example"], len(variants), window, a.reps, a.jobs))
-    print("machine: %s; revision %s" % (machine(), git_revision(ROOT)), flush=True)
+    revision = git_revision(ROOT)  # at the start: the checkout may move on while the runs go
+    print("machine: %s; revision %s" % (machine(), revision), flush=True)
     order = [(r, v) for r in range(a.reps) for v in variants]  # A B C ... A B C ...
     results = dict((v["name"], [None] * a.reps) for v in variants)
     free = list(range(a.jobs))
@@ -162,7 +163,7 @@ def main():
         with open(a.csv, "w", newline="") as f:
             f.write("# command: scripts/bench/cost.py %s --reps %d --jobs %d --window %d\n"
                     % (os.path.relpath(os.path.abspath(a.spec), ROOT), a.reps, a.jobs, window))
-            f.write("# machine: %s; revision %s; reference %s\n" % (machine(), git_revision(ROOT), ref))
+            f.write("# machine: %s; revision %s; reference %s\n" % (machine(), revision, ref))
             w = csv.DictWriter(f, list(rows[0]))
             w.writeheader()
             w.writerows(rows)

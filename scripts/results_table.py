@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""The README's headline table, made from the committed validation CSVs (so that it cannot
+drift from them).
+
+  scripts/results_table.py           rewrite the table between the README's markers
+  scripts/results_table.py --check   exit 1 (and say so) when the README's table is not the CSVs'
+
+Rows: the conical hopper at the paper's size (validation/conical_hopper/paper.csv for the
+rates, cost_paper.csv for the cost protocol's t_n), with the paper's numbers beside ours.
+"""
+import argparse
+import csv
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+README = os.path.join(ROOT, "README.md")
+BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
+CONICAL = os.path.join(ROOT, "validation", "conical_hopper")
+
+
+def rows(path):
+    with open(path) as f:
+        return {r["variant"]: r for r in csv.DictReader(line for line in f if not line.startswith("#"))}
+
+
+def table():
+    rates = rows(os.path.join(CONICAL, "paper.csv"))
+    cost = rows(os.path.join(CONICAL, "cost_paper.csv"))
+    out = ["| conical hopper, paper's size | discharged | delta (ours) | delta (paper) | entities / CG-2 | "
+           "t_n (ours) | t_n (paper) |", "|---|---|---|---|---|---|---|"]
+    for name, r in rates.items():
+        c = cost.get(name, {})
+        t = float(r["t_discharged_s"])
+        delta = "%+.3f" % float(r["delta_vs_reduced_cg2"]) if t >= 0.3 else "(running)"
+        out.append("| %s | %.2f s | %s | %+.3f | %s | %s | %s |" % (
+            r["label"], t, delta, float(r["paper_delta"]),
+            ("%.2g" % float(c["entity_step_ratio"])) if c else "",
+            ("<= %.3g" % float(c["t_n"])) if c else "", r["paper_t_norm"]))
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--check", action="store_true")
+    a = ap.parse_args()
+    text = open(README).read()
+    if BEGIN not in text or END not in text:
+        sys.exit("results_table: the README has no %s ... %s markers" % (BEGIN, END))
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    new = head + BEGIN + "\n" + table() + "\n" + END + tail
+    if a.check:
+        if new != text:
+            sys.exit("results_table: README.md's results table differs from the CSVs: run scripts/results_table.py")
+        print("results_table: README.md's table is the CSVs'")
+        return
+    with open(README, "w") as f:
+        f.write(new)
+    print("results_table: README.md rewritten")
+
+
+if __name__ == "__main__":
+    main()
