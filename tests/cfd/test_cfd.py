@@ -321,10 +321,11 @@ class FluidisedBedGas(FluidBed, unittest.TestCase):
         # in the earlier 5 x 5 cell column):
         # the slugging bed rests on the plate part of the time, the grains in its partly filled
         # surface cells then getting 0.35-0.76 of their weight from the fluid (measured per
-        # layer). Bounded so that a broken drag or pressure force (a factor) fails. The water
-        # bed above, which fluidises homogeneously, meets 3 %.
-        self.assertGreater(r["plateau"] / r["weight"], 0.9)
-        self.assertLess(r["plateau"] / r["weight"], 1.03)
+        # layer). Held at its measured value, 0.9192 (seeded pour, one rank), within 0.01: a
+        # drift either way fails (a drag or pressure force off by a few per cent, or a change
+        # that closes the gap without being meant to). The water bed above, which fluidises
+        # homogeneously, meets 3 %.
+        self.assertAlmostEqual(r["plateau"] / r["weight"], 0.9192, delta=0.01)
         # U_mf against Ergun at the poured bed's porosity (measured 0.619 against 0.626 m/s)
         self.assertLess(abs(r["umf"] / r["umf_ergun"] - 1), 0.03)
 
