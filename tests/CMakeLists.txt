@@ -69,7 +69,7 @@ mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)
 mcg_integration_test(transitions.spin test_transitions SpinThroughGrowth)
 mcg_integration_test(transitions.growth_rate test_transitions GrowthRate)
 mcg_integration_test(transitions.past_skin test_transitions GrowthPastSkin)
-# flow-adaptive MCG: levels from the resolution number, hysteresis, zones keep priority
+# geometry-adaptive MCG: levels from the resolution number, hysteresis, zones keep priority
 mcg_integration_test(adapt.levels test_adapt Adapt)
 mcg_integration_test(adapt.bad_input test_adapt AdaptBadInput)
 # the progress report of the ladder drivers (mcgtools/progress.py's self-check) and the

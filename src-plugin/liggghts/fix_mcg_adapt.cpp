@@ -1,4 +1,4 @@
-/* liggghts-mcg: flow-adaptive MCG.  GPL-2.0-or-later, as LIGGGHTS. */
+/* liggghts-mcg: geometry-adaptive MCG.  GPL-2.0-or-later, as LIGGGHTS. */
 
 #include "fix_mcg_adapt.h"
 

@@ -1,4 +1,4 @@
-/* liggghts-mcg: flow-adaptive MCG.  GPL-2.0-or-later, as LIGGGHTS.
+/* liggghts-mcg: geometry-adaptive MCG.  GPL-2.0-or-later, as LIGGGHTS.
 
    fix ID group mcg/adapt every N constriction MESH (ladder l1 l2 ... | lmax L lmin F)
                           [region R] [width w] [refine_below Nr] [coarsen_above Nc] [search s]

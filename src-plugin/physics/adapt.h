@@ -1,4 +1,4 @@
-/* liggghts-mcg: flow-adaptive MCG, the criterion (no LIGGGHTS dependency).  GPL-2.0-or-later.
+/* liggghts-mcg: geometry-adaptive MCG, the criterion (no LIGGGHTS dependency).  GPL-2.0-or-later.
 
    An entity of factor l at distance s from a constriction of width w (an orifice, a slot, the
    gap under a draft tube) has the resolution number

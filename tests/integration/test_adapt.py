@@ -1,4 +1,4 @@
-"""Flow-adaptive MCG (fix mcg/adapt): every entity ends at the ladder level its resolution
+"""Geometry-adaptive MCG (fix mcg/adapt): every entity ends at the ladder level its resolution
 number calls for, mass and the represented count stay exact, an entity that has changed level
 does not change back (hysteresis), a user's refinement zone keeps priority, and bad input is
 refused with the fix's name and the bad value."""

@@ -56,7 +56,7 @@ VARIANTS = [
         grate="0.0003", gevery="30"),
     mcg("mcg842b_rate03_every30", 8, 0.025, 0.01, "MCG 8/4/2 (2) rate 0.03%, looks every 30", study=False,
         grate="0.0003", gevery="30"),
-    # flow-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the orifice's
+    # geometry-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the orifice's
     # entrance + d0) / (l d_p) < 15, coarsen where N > 40; rate 0.03 % (the default)
     mcg("mcg842_adapt", 8, 0.03, 0.015, "MCG 8/4/2 adaptive (N < 15)", study=False, grate="0.0003", adapt="1"),
 ]

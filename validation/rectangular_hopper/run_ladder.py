@@ -83,7 +83,7 @@ VARIANTS = [
         seeds=SEEDS, grule="relax", grate="0.0003", zevery="200"),
     mcg("mcg421_rate3", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.3%", seeds=SEEDS[:1],
         grule="relax", grate="0.003"),
-    # flow-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the slot + S) /
+    # geometry-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the slot + S) /
     # (l d_p) < 15, coarsen where N > 40; cap 0.1 %, rate 0.03 % (the defaults)
     mcg("mcg421_adapt", 0.02, 0.01, True, label="MCG 4/2/1 adaptive (N < 15)", seeds=SEEDS, grule="relax",
         grate="0.0003", adapt="1"),
