@@ -108,6 +108,7 @@ def collect(args):
         fill_cpu = sum(float(s["cpu_s"]) for s in segs if s["segment"] == "fill")
         dis = [s for s in segs if s["segment"] != "fill"]
         dis_cpu = sum(float(s["cpu_s"]) for s in dis)
+        wall = sum(float(s["wall_s"] or 0.0) for s in segs)
         dis_steps = sum(int(s["steps"]) for s in dis)
         lev = os.path.join(RUNS, name, "levels.txt")
         levels = ""
@@ -121,7 +122,7 @@ def collect(args):
                          delta_vs_paper_cg2="%+.4f" % ((r - REF_PAPER) / REF_PAPER), paper_delta=pdelta,
                          entities_mean="%.0f" % (sum(ent) / len(ent)), levels_at_end=levels,
                          fill_cpu_s="%.0f" % fill_cpu, discharge_cpu_s="%.0f" % dis_cpu,
-                         discharge_steps=dis_steps,
+                         discharge_steps=dis_steps, wall_s="%.0f" % wall,
                          cpu_s_per_sim_s="%.0f" % (dis_cpu / (dis_steps * DT)) if dis_steps else "",
                          paper_t_norm=ptn, revisions="/".join(sorted(set(s["revision"] for s in segs))),
                          machine="/".join(sorted(set(s["machine"] for s in segs)))))
@@ -132,8 +133,9 @@ def collect(args):
     with open(out, "w", newline="") as f:
         f.write("# command: validation/conical_hopper/run_paper.py --collect (runs: run_paper.py --np 2 --tend 1.0)\n")
         f.write("# size paper, dt %g s, fill %.1f s; rates (least squares, 5-block stderr) against the reduced CG l = 2 "
-                "(%.4g kg/s) and the paper's (%.4g kg/s); cpu = ranks x loop time of the stretches (the runs' "
-                "cost, not the cost protocol's: see validation/README.md)\n" % (DT, TFILL, REF_REDUCED, REF_PAPER))
+                "(%.4g kg/s) and the paper's (%.4g kg/s); cpu = ranks x loop time, wall = wall time, of the stretches "
+                "that ended by themselves (a stretch stopped by hand is not in them; the runs' cost, not the cost "
+                "protocol's: see validation/README.md)\n" % (DT, TFILL, REF_REDUCED, REF_PAPER))
         w = csv.DictWriter(f, list(rows[0]))
         w.writeheader()
         w.writerows(rows)
