@@ -218,7 +218,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 
   // thermo: f_ID[1..10]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 16;
+  size_vector = 17;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;
@@ -527,6 +527,12 @@ void FixMcgFactor::post_run()
       audit_line(k == 0 ? "refinements" : "coarsenings", audit_all_[k], line, sizeof line);
       mcg_log_line(screen, logfile, line);
     }
+  if (comm->me == 0 && (audit_all_[0].events > 0 || audit_all_[1].events > 0)) {
+    char line[300];
+    snprintf(line, sizeof line, "mcg/factor %s: growth so far changed the growers' rotational energy by %.4g J and "
+             "did %.4g J of work on their contacts", id, growth_unit_->rotational_energy_change(), growth_unit_->work());
+    mcg_log_line(screen, logfile, line);
+  }
 }
 
 /* one line of the level-change audit: what the events so far changed, summed */
@@ -810,7 +816,8 @@ void FixMcgFactor::restore_marks()
            growth so far [J] (elastic energy its radius increments put into contacts),
            11-13 translational and rotational kinetic energy [J] and the norm of the angular
            momentum (spin + orbital about each event's centre of mass) [kg m^2/s] that the
-           refinements so far added, 14-16 the same for the coarsenings
+           refinements so far added, 14-16 the same for the coarsenings, 17 the change of the
+           growers' rotational kinetic energy their growth made so far [J]
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -879,6 +886,7 @@ double FixMcgFactor::compute_vector(int n)
     case 9: return growth_work_all_;
     case 10: case 13: return audit_all_[n == 10 ? 0 : 1].ke_trans;
     case 11: case 14: return audit_all_[n == 11 ? 0 : 1].ke_rot;
+    case 16: return growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0;
     case 12: case 15: {
       const mcg::Change &c = audit_all_[n == 12 ? 0 : 1];
       return std::sqrt(c.angular(0) * c.angular(0) + c.angular(1) * c.angular(1) + c.angular(2) * c.angular(2));

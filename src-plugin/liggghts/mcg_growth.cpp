@@ -418,7 +418,7 @@ bool Growth::step(bool *reneighbor)
     if (table->version() != kversion_) contact_keys();
   }
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
-  double ratio = 0.0, work = 0.0;
+  double ratio = 0.0, work = 0.0, rot = 0.0;  // rot: change of the growers' rotational energy
   // the atoms' coordinates and spins are contiguous arrays (LAMMPS' 2-d arrays): xs + 3 j is x[j]
   // without the load of the row pointer
   const double *const xs = x ? x[0] : nullptr;
@@ -516,9 +516,14 @@ bool Growth::step(bool *reneighbor)
         work += mcg::growth_work(table ? table->kn_at(krow + kcol_[cand[c].j]) : 0.0, r, r_new, cand[c].rj, cand[c].d);
       for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
       // angular momentum kept while the moment of inertia 0.4 m r^2 grows
+      const double *const w = os + 3 * i;
+      const double ke_rot = 0.2 * atom->rmass[i] * r * r * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
       if (s_.keep_spin) {
         const double s = mcg::spin_scale(r, r_new);
         for (int d = 0; d < 3; ++d) os[3 * i + d] *= s;
+        rot += ke_rot * (r * r / (r_new * r_new) - 1.0);  // L^2 / (2 I) with I growing
+      } else {
+        rot += ke_rot * (r_new * r_new / (r * r) - 1.0);  // omega kept, I growing
       }
       radius[i] = r_new;
     } else if (g.held()) {
@@ -539,9 +544,10 @@ bool Growth::step(bool *reneighbor)
   // where growth ran into the skin, but no sooner than reneigh_gap steps after the last
   // build: in a flowing bed some grower is always at its skin, and a build every step would
   // cost more than the whole growth
-  double mine[2] = {(double)skin_used, work}, all[2];
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double mine[3] = {(double)skin_used, work, rot}, all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
   work_ += all[1];
+  rot_energy_ += all[2];
   *reneighbor = all[0] > 0.0 && neighbor->ago + 1 >= s_.reneigh_gap;
   t_ += MPI_Wtime() - t0;
   return true;

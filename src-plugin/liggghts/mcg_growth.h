@@ -91,6 +91,9 @@ class Growth : protected Pointers {
   bigint growers_global() const { return ngrow_global_; }
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   double work() const { return work_; }         // J, done by all growers so far (same on every rank)
+  // J, the change of the growers' rotational energy their growth made so far (negative with
+  // I omega kept: L^2 / (2 I) falls as I grows); same on every rank, not in restart files
+  double rotational_energy_change() const { return rot_energy_; }
   void set_work(double w) { work_ = w; }        // restart
   bigint last_look() const { return last_eval_; }   // step of the last look (-1: none yet)
   void set_last_look(bigint step) { last_eval_ = step; }  // restart
@@ -148,6 +151,7 @@ class Growth : protected Pointers {
   bool walls_dirty_;
   double max_overlap_ratio_;
   double work_;
+  double rot_energy_ = 0.0;
   double t_, t_collect_;
   bigint last_eval_;  // step of the last growth look (-1: none yet)
   bool regular_lists_ = false;                     // this run's lists at the regular radii

@@ -107,7 +107,7 @@ fix skew all ave/time 1 1 1 c_skew file skew.txt
                     self.check(rule, 0.015, l, k)
 
 
-AUDIT = 'print "MCG audit $(f_cg[11]) $(f_cg[12]) $(f_cg[13]) $(f_cg[14]) $(f_cg[15]) $(f_cg[16])"\n'
+AUDIT = 'print "MCG audit $(f_cg[11]) $(f_cg[12]) $(f_cg[13]) $(f_cg[14]) $(f_cg[15]) $(f_cg[16]) $(f_cg[17])"\n'
 
 
 def audit_line(out, what):
@@ -139,7 +139,7 @@ class SpinThroughGrowth(unittest.TestCase):
         # rotational energy; born at (2 - sqrt 3) of their regular radius with I omega
         # kept, the children hold (r_reg / r_start)^2 = 1 / (2 - sqrt 3)^2 times the parent's
         # rotational energy at birth, which their growth removes
-        ke_t, ke_r, dl, c_t, c_r, c_l = H.marked(out, "audit")
+        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = H.marked(out, "audit")
         lz_p = 0.4 * 8 * MP * DP ** 2 * 100.0
         ke_p = 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
         self.assertEqual(ke_t, 0.0)
@@ -149,6 +149,8 @@ class SpinThroughGrowth(unittest.TestCase):
         rs = 1.0 - math.sqrt(3.0) * 0.5 * (1.0 + 1e-9)
         self.assertAlmostEqual(ke_r / ke_p, (0.5 / rs) ** 2 - 1.0, delta=1e-9)
         self.assertEqual((c_t, c_r, c_l), (0.0, 0.0, 0.0))
+        # growth to the regular size took back exactly the rotational energy the birth added
+        self.assertAlmostEqual(g_r / ke_r, -1.0, delta=1e-9)
         al = audit_line(out, "refinements")
         self.assertLess(abs(al["mass"]), 1e-15 * 8 * MP)
         self.assertEqual(al["momentum"], 0.0)
@@ -192,7 +194,8 @@ run 3000
         # rule w = (w1 + w2) / (2 cbrt 2) at the regular radius cbrt(2) r gives the grain
         # cbrt(2) times the pair's spin angular momentum (it creates angular momentum) and the
         # pair's rotational energy; born at r with I omega kept, cbrt(4) times that energy
-        ke_t, ke_r, dl, c_t, c_r, c_l = H.marked(out, "audit")
+        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = H.marked(out, "audit")
+        self.assertAlmostEqual(g_r / c_r, -1.0, delta=1e-9)  # growth takes the birth's excess back
         l_pair = 2 * 0.4 * MP * (0.5 * DP) ** 2 * 100.0
         ke_pair = 2 * 0.5 * 0.4 * MP * (0.5 * DP) ** 2 * 100.0 ** 2
         self.assertEqual((ke_t, ke_r, dl), (0.0, 0.0, 0.0))
