@@ -518,8 +518,7 @@ void FixMcgFactor::post_run()
                "past their skin)", (long)growth_builds_, (long)moved_builds_);
     mcg_log_line(screen, logfile, line);
   }
-  tally_step_ = -1;
-  tally();  // collective: the audit's sums over the ranks
+  reduce_audit();  // collective
   if (comm->me == 0)
     for (int k = 0; k < 2; ++k) {
       if (audit_all_[k].events == 0) continue;
@@ -533,6 +532,17 @@ void FixMcgFactor::post_run()
              "did %.4g J of work on their contacts", id, growth_unit_->rotational_energy_change(), growth_unit_->work());
     mcg_log_line(screen, logfile, line);
   }
+}
+
+/* the audit's sums over the ranks (collective) */
+void FixMcgFactor::reduce_audit()
+{
+  double al[2 * mcg::Change::COUNT], ag[2 * mcg::Change::COUNT];
+  audit_[0].pack(al);
+  audit_[1].pack(al + mcg::Change::COUNT);
+  MPI_Allreduce(al, ag, 2 * mcg::Change::COUNT, MPI_DOUBLE, MPI_SUM, world);
+  audit_all_[0].unpack(ag);
+  audit_all_[1].unpack(ag + mcg::Change::COUNT);
 }
 
 /* one line of the level-change audit: what the events so far changed, summed */
@@ -842,12 +852,7 @@ void FixMcgFactor::tally()
   n_shrunk_ = sg[0];
   growth_work_all_ = growth_unit_ ? growth_unit_->work() : 0.0;
   overlap_ratio_all_ = sg[1];
-  double al[2 * mcg::Change::COUNT], ag[2 * mcg::Change::COUNT];
-  audit_[0].pack(al);
-  audit_[1].pack(al + mcg::Change::COUNT);
-  MPI_Allreduce(al, ag, 2 * mcg::Change::COUNT, MPI_DOUBLE, MPI_SUM, world);
-  audit_all_[0].unpack(ag);
-  audit_all_[1].unpack(ag + mcg::Change::COUNT);
+  reduce_audit();
   n_entities_ = n_represented_ = 0.0;
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(represented_.begin(), represented_.end(), 0.0);

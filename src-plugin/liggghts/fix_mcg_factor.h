@@ -155,7 +155,8 @@ class FixMcgFactor : public Fix {
   LIGGGHTS_MCG::ModelLaws laws_;
   mcg::Change audit_[2];          // refinements, coarsenings (local)
   std::vector<double> announced_;  // levels the MCG fixes will create (cleared at init)
-  mcg::Change audit_all_[2];      // their sums over the ranks (tally)
+  mcg::Change audit_all_[2];      // their sums over the ranks (reduce_audit)
+  void reduce_audit();
   void audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const;  // the CG-aware models that connected, and their laws
   void check_models();            // every factor present meets a hooke/cg model, one law
   bigint nrefine_, ncoarsen_;
