@@ -63,6 +63,7 @@ mcg_integration_test(factor.lost test_factor Lost)
 # the project's patches of LIGGGHTS bugs (scripts/patches/), on what a user met
 mcg_integration_test(liggghts.error_messages test_liggghts_fixes ErrorMessages)
 mcg_integration_test(liggghts.screen_none test_liggghts_fixes ScreenNone)
+mcg_integration_test(liggghts.neighbor_multi test_liggghts_fixes NeighborMulti)
 # level transitions: refinement and bundling in empty space keep the bed at rest, spin rules,
 # growth never outruns the neighbour lists
 mcg_integration_test(transitions.isolated test_transitions IsolatedRefinement)

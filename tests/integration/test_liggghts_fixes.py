@@ -7,6 +7,7 @@ import time
 import unittest
 
 import mcg_harness as H
+from mcgtools import stl
 
 BAD_INPUT = "atom_style granular\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\nfix cg all mcg/factor dp -1\n"
 
@@ -60,6 +61,74 @@ class ScreenNone(unittest.TestCase):
         self.assertIn("model hooke/cg (wall, fix floor)", log[-20000:])  # the floor mesh was read and used
         self.assertIn("MCG discharged", log[-2000:])
         self.assertGreater(len(H.read_table(os.path.join(out, "discharge.txt"))), 1)
+
+
+# grains of radii 0.5, 1, 2 and 4 mm poured into a periodic box onto a mesh floor, on 2 ranks
+POLYDISPERSE = """atom_style granular
+atom_modify map array
+boundary p p f
+newton off
+communicate single vel yes
+units si
+processors 2 1 1
+region domain block 0 0.04 0 0.04 0 0.08 units box
+create_box 2 domain
+neighbor 0.0003 {style}
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5e6 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.8 0.8 0.8 0.8
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-5
+fix floor all mesh/surface file floor.stl type 2
+fix wall all wall/gran model hertz tangential history mesh n_meshes 1 meshes floor
+fix grav all gravity 9.81 vector 0 0 -1
+fix t1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.0005
+fix t2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.001
+fix t3 all particletemplate/sphere 32452843 atom_type 1 density constant 2500 radius constant 0.002
+fix t4 all particletemplate/sphere 32452867 atom_type 1 density constant 2500 radius constant 0.004
+fix pdd all particledistribution/discrete 49979687 4 t1 0.85 t2 0.1 t3 0.04 t4 0.01
+region fill block 0 0.04 0 0.04 0.005 0.075 units box
+fix ins all insert/pack seed 67867967 distributiontemplate pdd insert_every once overlapcheck yes &
+    volumefraction_region 0.25 region fill
+fix integr all nve/sphere
+compute rke all erotate/sphere
+thermo_style custom step atoms ke c_rke
+thermo 1000
+run 3000
+print "MCG state $(ke) $(c_rke) $(xcm(all,z))"
+"""
+
+
+class NeighborMulti(unittest.TestCase):
+    def test_multi_builds_the_bin_list(self):
+        """0006-granular-neighbor-multi.patch. Break caught: 'neighbor ... multi' with a
+        granular pair style built empty lists (LIGGGHTS-PUBLIC's empty build): the grains fell
+        through one another without an error. The size-class list (radii 0.5 to 4 mm, mesh
+        floor, 2 ranks) must hold the pairs of style bin at every build and give the bin run's
+        state after 3000 steps of contacts."""
+        floor = stl.stl_text(stl.rect(0.0, 0.04, 0.0, 0.04, 0.0), "floor")
+        outs = {}
+        for style in ("bin", "multi"):
+            _, out = H.run(POLYDISPERSE.format(style=style), nprocs=2, files={"floor.stl": floor}, timeout=600)
+            outs[style] = out
+        counts = {s: [int(l.split()[-1]) for l in o.splitlines() if l.startswith("Total # of neighbors")]
+                  for s, o in outs.items()}
+        self.assertEqual(counts["multi"], counts["bin"])
+        self.assertGreater(counts["bin"][-1], 1000)
+        bin_state, multi_state = H.marked(outs["bin"], "state"), H.marked(outs["multi"], "state")
+        for a, b in zip(bin_state, multi_state):
+            self.assertAlmostEqual(a, b, delta=1e-6 * abs(a) + 1e-12)
+
+    def test_include_group_is_refused(self):
+        """neigh_modify include has no size-class build: an error naming it, not a silent list"""
+        script = POLYDISPERSE.format(style="multi").replace("processors 2 1 1\n", "").replace(
+            "neigh_modify delay 0", "neigh_modify delay 0\ngroup g type 1\natom_modify first g\nneigh_modify include g")
+        floor = stl.stl_text(stl.rect(0.0, 0.04, 0.0, 0.04, 0.0), "floor")
+        _, out = H.run(script, files={"floor.stl": floor}, expect_fail=True, timeout=300)
+        self.assertIn("neighbor multi with a granular pair style: neigh_modify include is not supported", out)
 
 
 if __name__ == "__main__":
