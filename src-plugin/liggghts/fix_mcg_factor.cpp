@@ -48,9 +48,6 @@ static bool is_keyword(const char *s)
 }
 
 static const double FACTOR_TOL = mcg::FACTOR_TOL;  // relative: D/d_p within this of 1 counts as 1
-// relax rule: 0.1 % of the diameter per collision time, chosen on the rectangular hopper
-// (validation/README.md): 1.5 % (the paper's threshold as a rate) stirred the bed (+30 %)
-static const double DEFAULT_GROWTH_RATE = 0.0003;
 
 /* ---------------------------------------------------------------------- */
 
@@ -58,14 +55,12 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   growth_(0.0),
   growth_unit_(NULL),
-  lost_error_(true),
-  expected_(-1),
+  ledger_(lmp),
   n_cg_models_(0),
   pair_table_(NULL),
   nrefine_(0),
   ncoarsen_(0),
   tag_floor_(0),
-  deleted_by_outlets_(0.0),
   t_run_start_(0.0),
   growth_builds_(0),
   moved_builds_(0),
@@ -85,7 +80,6 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   growth_work_all_(0.0)
 {
   LIGGGHTS_MCG::Growth::Settings gs;
-  bool have_rate = false;
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
   if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag)
     error->fix_error(FLERR, this, "needs atom_style sphere (per-atom radius and mass)");
@@ -105,7 +99,9 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 3;
   bool have_dp = false;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "dp") == 0) {
+    if (const int used = gs.parse(a, arg, iarg)) {
+      iarg += used;
+    } else if (strcmp(arg[iarg], "dp") == 0) {
       // one value for all types, or one per type
       int n = 0;
       while (iarg + 1 + n < narg && is_number(arg[iarg + 1 + n])) ++n;
@@ -125,51 +121,10 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
       }
       have_dp = true;
       iarg += 1 + n;
-    } else if (strcmp(arg[iarg], "growth") == 0) {
-      growth_ = a.number_in(iarg, 0.0, 0.5, "an overlap threshold (a fraction of the diameter)");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_steps") == 0) {
-      gs.steps = a.steps(iarg);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_lists") == 0) {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "regular") && strcmp(arg[iarg + 1], "skin"))) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "keyword 'growth_lists' expects 'regular' or 'skin', got '%s'",
-                 iarg + 1 < narg ? arg[iarg + 1] : "");
-        error->fix_error(FLERR, this, msg);
-      }
-      gs.regular_lists = strcmp(arg[iarg + 1], "regular") == 0;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_reneighbor") == 0) {
-      gs.reneigh_gap = a.steps(iarg);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_rule") == 0) {
-      if (iarg + 1 >= narg || !mcg::parse_growth_rule(arg[iarg + 1], gs.rule)) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "keyword 'growth_rule' expects 'relax', 'threshold' or 'free', got '%s'",
-                 iarg + 1 < narg ? arg[iarg + 1] : "");
-        error->fix_error(FLERR, this, msg);
-      }
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_every") == 0) {
-      gs.every = a.steps(iarg);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_spin") == 0) {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "keep") && strcmp(arg[iarg + 1], "omega"))) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "keyword 'growth_spin' expects 'keep' or 'omega', got '%s'", iarg + 1 < narg ? arg[iarg + 1] : "");
-        error->fix_error(FLERR, this, msg);
-      }
-      gs.keep_spin = strcmp(arg[iarg + 1], "keep") == 0;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "growth_rate") == 0) {
-      gs.rate = a.number_in(iarg, 0.0, 1.0, "a fraction of the diameter per collision time", true);
-      have_rate = true;
-      iarg += 2;
     } else if (strcmp(arg[iarg], "lost") == 0) {
       if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "warn") && strcmp(arg[iarg + 1], "error")))
         error->fix_error(FLERR, this, "keyword 'lost' expects 'warn' or 'error'");
-      lost_error_ = strcmp(arg[iarg + 1], "error") == 0;
+      ledger_.set_lost_is_error(strcmp(arg[iarg + 1], "error") == 0);
       iarg += 2;
     } else if (strcmp(arg[iarg], "max_levels") == 0) {
       max_levels_ = a.integer(iarg, 1, "a number of factor levels");
@@ -193,14 +148,9 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!have_dp) error->fix_error(FLERR, this, "keyword 'dp' (primary particle diameter per type) is required");
-  if (growth_ > 0.0) {
-    gs.threshold = growth_;
-    if (!have_rate) gs.rate = DEFAULT_GROWTH_RATE;
-    if (gs.rule == mcg::GrowthRule::Threshold) gs.rate = -1.0;
-    growth_unit_ = new LIGGGHTS_MCG::Growth(lmp, this, gs);
-  } else if (have_rate || gs.steps > 1) {
-    error->fix_error(FLERR, this, "'growth_rate' and 'growth_steps' need 'growth <threshold>'");
-  }
+  gs.finish(a);
+  growth_ = gs.threshold;
+  if (growth_ > 0.0) growth_unit_ = new LIGGGHTS_MCG::Growth(lmp, this, gs);
 
   min_mass_.assign((ntypes + 1) * max_levels_, 0.0);
   count_.assign(max_levels_, 0.0);
@@ -267,9 +217,7 @@ void FixMcgFactor::init()
   announced_.clear();  // the MCG fixes (defined after this one) announce their levels in their init
   fix_factor_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
-  outlets_.clear();
-  for (FixMassflowMesh *f : LIGGGHTS_MCG::MassflowView::all(modify))
-    if (LIGGGHTS_MCG::MassflowView::deletes(f)) outlets_.push_back(f);
+  ledger_.find_outlets();
   inherited_ = LIGGGHTS_MCG::classify_properties(lmp, this, extensive_);
   log_inherited();
   if (growth_ > 0.0) {
@@ -285,31 +233,6 @@ void FixMcgFactor::init()
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
   }
-}
-
-/* where zones create entities, the log says once how each property is inherited (again
-   when that changes between runs) */
-void FixMcgFactor::log_inherited()
-{
-  if (!modify->find_fix_style("mcg/refine", 0) && !modify->find_fix_style("mcg/coarsen", 0) &&
-      !modify->find_fix_style("mcg/adapt", 0))
-    return;
-  std::string line = "mcg/factor: new entities inherit fix property/atom";
-  const mcg::Inherit kinds[4] = {mcg::Inherit::Intensive, mcg::Inherit::Extensive, mcg::Inherit::State,
-                                 mcg::Inherit::Reset};
-  bool any = false;
-  for (mcg::Inherit k : kinds) {
-    std::string ids;
-    for (const LIGGGHTS_MCG::InheritedProperty &q : inherited_)
-      if (q.rule == k) ids += std::string(" ") + q.fix->id;
-    if (ids.empty()) continue;
-    line += std::string(any ? ";" : "") + " " + mcg::inherit_name(k) + ":" + ids;
-    any = true;
-  }
-  if (!any) line += " (none)";
-  if (line == inherited_logged_) return;
-  inherited_logged_ = line;
-  if (comm->me == 0) mcg_log_line(screen, logfile, line.c_str());
 }
 
 double FixMcgFactor::snap(double l) const
@@ -399,7 +322,7 @@ void FixMcgFactor::setup(int)
   tally_step_ = -1;  // atoms may have been deleted or created between runs at the same step
   refresh(true);
   check_models();
-  restore_marks();
+  ledger_.restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
   growth_builds_ = moved_builds_ = 0;
@@ -410,150 +333,10 @@ void FixMcgFactor::setup(int)
     next_reneighbor = update->ntimestep + 1;
 }
 
-/* ----------------------------------------------------------------------
-   lost entities. LIGGGHTS' exchange resets atom->natoms to the atoms it kept, and its thermo
-   check ignores losses by default, so this fix keeps its own count: the atoms at the run's
-   setup, plus those inserted since (atoms without a factor yet), plus what the MCG zones
-   created less what they removed, less what outlets deleted (fix massflow/mesh delete_atoms
-   yes). Fewer atoms than that were lost. Before each exchange the atoms outside a fixed ('f')
-   boundary are noted, so that the report names them.
-------------------------------------------------------------------------- */
-
+/* before each exchange: the atoms outside a fixed boundary, for the lost-entity report */
 void FixMcgFactor::pre_exchange()
 {
-  leaving_.clear();
-  // the fixed faces of the box (-inf / +inf where a face is not fixed): one pass over the atoms
-  double lo[3], hi[3];
-  bool any = false;
-  for (int d = 0; d < 3; ++d) {
-    const bool flo = !domain->periodicity[d] && domain->boundary[d][0] == 1;
-    const bool fhi = !domain->periodicity[d] && domain->boundary[d][1] == 1;
-    lo[d] = flo ? domain->boxlo[d] : -HUGE_VAL;
-    hi[d] = fhi ? domain->boxhi[d] : HUGE_VAL;
-    any = any || flo || fhi;
-  }
-  if (!any) return;
-  const int nlocal = atom->nlocal;
-  double **const x = atom->x;
-  const double *const l = fix_factor_->vector_atom;
-  for (int i = 0; i < nlocal && leaving_.size() < 5 * MAX_NAMED; ++i)
-    if (x[i][0] < lo[0] || x[i][0] >= hi[0] || x[i][1] < lo[1] || x[i][1] >= hi[1] || x[i][2] < lo[2] ||
-        x[i][2] >= hi[2]) {
-      const double rec[5] = {(double)atom->tag[i], x[i][0], x[i][1], x[i][2], l[i]};
-      leaving_.insert(leaving_.end(), rec, rec + 5);
-    }
-}
-
-/* atoms deleted by outlets so far (read without compute_vector(), which would restart the
-   outlet's rate window) */
-double FixMcgFactor::outlet_deletions() const
-{
-  double deleted = 0.0;
-  for (FixMassflowMesh *f : outlets_) deleted += LIGGGHTS_MCG::MassflowView::deleted(f);
-  return deleted;
-}
-
-void FixMcgFactor::check_lost(bool setup, bigint inserted, bigint present)
-{
-  const double deleted = outlet_deletions();
-  if (setup || expected_ < 0) {
-    expected_ = present;
-    deleted_by_outlets_ = deleted;
-    leaving_.clear();
-    return;
-  }
-  expected_ += inserted + created_ - (bigint)(deleted - deleted_by_outlets_ + 0.5);
-  created_ = 0;
-  deleted_by_outlets_ = deleted;
-  const bigint lost = expected_ - present;
-  expected_ = present;
-  if (lost <= 0) {
-    leaving_.clear();
-    return;
-  }
-  // the entities noted outside a fixed boundary before the exchange, from all ranks
-  std::vector<double> mine(leaving_);
-  mine.resize(5 * MAX_NAMED, -1.0);
-  std::vector<double> all((size_t)5 * MAX_NAMED * comm->nprocs);
-  MPI_Allgather(mine.data(), 5 * MAX_NAMED, MPI_DOUBLE, all.data(), 5 * MAX_NAMED, MPI_DOUBLE, world);
-  leaving_.clear();
-  char msg[1024];
-  int m = snprintf(msg, sizeof msg, "Fix mcg/factor: %ld entit%s lost (left the domain through a fixed boundary, or "
-                   "deleted by a fix other than massflow/mesh) by step %ld", (long)lost, lost == 1 ? "y" : "ies",
-                   (long)update->ntimestep);
-  int named = 0;
-  for (size_t k = 0; k + 4 < all.size() && named < MAX_NAMED; k += 5) {
-    if (all[k] < 0.0) continue;
-    m += snprintf(msg + m, sizeof msg - m, "%s id %ld at (%g, %g, %g), factor %g", named ? ";" : ":", (long)all[k],
-                  all[k + 1], all[k + 2], all[k + 3], all[k + 4]);
-    if (m >= (int)sizeof msg) break;
-    ++named;
-  }
-  if (lost_error_) error->all(FLERR, msg);
-  if (comm->me == 0) error->warning(FLERR, msg);
-}
-
-void FixMcgFactor::post_run()
-{
-  if (growth_ <= 0.0) return;
-  const double total = MPI_Wtime() - t_run_start_;
-  // the slowest rank's collecting and growing times (each its own maximum)
-  const double tc = growth_unit_->collect_seconds();
-  double tl[2] = {tc, growth_unit_->seconds() - tc}, tm[2] = {0.0, 0.0};
-  const double w = growth_unit_->work();
-  MPI_Allreduce(tl, tm, 2, MPI_DOUBLE, MPI_MAX, world);
-  const double t[2] = {tm[0] + tm[1], tm[0]};
-  if (comm->me == 0 && total > 0.0) {
-    char line[500];
-    snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
-             "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
-             "coarsenings so far; ",
-             id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
-             100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
-    const size_t n = strlen(line);
-    if (growth_unit_->regular_lists())
-      snprintf(line + n, sizeof line - n, "neighbour lists built at the growers' regular radii");
-    else
-      snprintf(line + n, sizeof line - n, "growth asked for %ld neighbour builds in this run (%ld for growers moved "
-               "past their skin)", (long)growth_builds_, (long)moved_builds_);
-    mcg_log_line(screen, logfile, line);
-  }
-  reduce_audit();  // collective
-  if (comm->me == 0)
-    for (int k = 0; k < 2; ++k) {
-      if (audit_all_[k].events == 0) continue;
-      char line[600];
-      audit_line(k == 0 ? "refinements" : "coarsenings", audit_all_[k], line, sizeof line);
-      mcg_log_line(screen, logfile, line);
-    }
-  if (comm->me == 0 && (audit_all_[0].events > 0 || audit_all_[1].events > 0)) {
-    char line[300];
-    snprintf(line, sizeof line, "mcg/factor %s: growth so far changed the growers' rotational energy by %.4g J and "
-             "did %.4g J of work on their contacts", id, growth_unit_->rotational_energy_change(), growth_unit_->work());
-    mcg_log_line(screen, logfile, line);
-  }
-}
-
-/* the audit's sums over the ranks (collective) */
-void FixMcgFactor::reduce_audit()
-{
-  double al[2 * mcg::Change::COUNT], ag[2 * mcg::Change::COUNT];
-  audit_[0].pack(al);
-  audit_[1].pack(al + mcg::Change::COUNT);
-  MPI_Allreduce(al, ag, 2 * mcg::Change::COUNT, MPI_DOUBLE, MPI_SUM, world);
-  audit_all_[0].unpack(ag);
-  audit_all_[1].unpack(ag + mcg::Change::COUNT);
-}
-
-/* one line of the level-change audit: what the events so far changed, summed */
-void FixMcgFactor::audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const
-{
-  auto norm = [](const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
-  const double L[3] = {c.angular(0), c.angular(1), c.angular(2)};
-  snprintf(buf, n, "mcg/factor %s: %ld %s so far changed mass by %.3g kg, momentum by %.3g kg m/s, angular momentum "
-           "by %.4g kg m^2/s (spin %.4g, orbital %.4g about each event's centre of mass), kinetic energy by %.4g J "
-           "translational and %.4g J rotational",
-           id, c.events, what, c.mass, norm(c.momentum), norm(L), norm(c.spin), norm(c.orbital), c.ke_trans, c.ke_rot);
+  ledger_.note_leaving(fix_factor_->vector_atom);
 }
 
 void FixMcgFactor::pre_neighbor()
@@ -603,7 +386,7 @@ void FixMcgFactor::refresh(bool setup)
 
   int flags[3] = {nassigned, (int)unknown.size(), nlocal}, all[3];
   MPI_Allreduce(flags, all, 3, MPI_INT, MPI_SUM, world);
-  check_lost(setup, all[0], all[2]);
+  ledger_.check(setup, all[0], all[2]);
   if (all[1] > 0) add_levels(unknown);
   if (all[0] > 0 || all[1] > 0) {
     // snap local atoms to the level values
@@ -734,25 +517,8 @@ void FixMcgFactor::write_restart(FILE *fp)
 {
   // called on every rank: the outlets' marks are gathered to rank 0
   std::vector<double> buf = {6.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
-                             (double)tag_floor_, (double)outlets_.size()};
-  for (FixMassflowMesh *f : outlets_) {
-    const std::vector<int> &mine = LIGGGHTS_MCG::MassflowView::marked(f);
-    int n = (int)mine.size();
-    std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-    int total = 0;
-    for (int p = 0; p < comm->nprocs; ++p) {
-      displs[p] = total;
-      total += counts[p];
-    }
-    std::vector<int> all(comm->me == 0 ? std::max(total, 1) : 1);
-    MPI_Gatherv(mine.data(), n, MPI_INT, all.data(), counts.data(), displs.data(), MPI_INT, 0, world);
-    const size_t len = strlen(f->id);
-    buf.push_back((double)len);
-    for (size_t c = 0; c < len; ++c) buf.push_back((double)(unsigned char)f->id[c]);
-    buf.push_back((double)total);
-    for (int k = 0; k < total && comm->me == 0; ++k) buf.push_back((double)all[k]);
-  }
+                             (double)tag_floor_};
+  ledger_.pack_marks(buf);
   // version 6: the step of the last growth look (a look grows by the steps since the last)
   buf.push_back(growth_unit_ ? (double)growth_unit_->last_look() : -1.0);
   if (comm->me != 0) return;
@@ -771,143 +537,9 @@ void FixMcgFactor::restart(char *buf)
   }
   if (version >= 3 && growth_unit_) growth_unit_->set_work(d[3]);
   if (version >= 4) tag_floor_ = (int)d[4];  // tags of removed entities are not given again
-  restart_marks_.clear();
   if (version >= 5) {
-    const int nout = (int)d[5];
-    size_t k = 6;
-    for (int o = 0; o < nout; ++o) {
-      std::string id;
-      const int len = (int)d[k++];
-      for (int c = 0; c < len; ++c) id += (char)(int)d[k++];
-      const int ntags = (int)d[k++];
-      std::vector<int> tags(ntags);
-      for (int t = 0; t < ntags; ++t) tags[t] = (int)d[k++];
-      restart_marks_.push_back(std::make_pair(id, tags));
-    }
+    const size_t k = ledger_.unpack_marks(d, 5);
     if (version >= 6 && growth_unit_) growth_unit_->set_last_look((bigint)d[k]);
   }
 }
 
-/* the atoms each deleting outlet had counted but not deleted when the restart file was
-   written: handed back to it (those on this rank), so that it deletes them at its next
-   exchange as the uninterrupted run does. Once, in the first run after read_restart. */
-void FixMcgFactor::restore_marks()
-{
-  if (restart_marks_.empty()) return;
-  for (const auto &m : restart_marks_) {
-    FixMassflowMesh *f = nullptr;
-    for (FixMassflowMesh *o : outlets_)
-      if (m.first == o->id) f = o;
-    if (!f) {
-      if (comm->me == 0 && !m.second.empty()) {
-        char msg[300];
-        snprintf(msg, sizeof msg, "fix mcg/factor: the restart file holds %d atoms counted by outlet '%s' and not yet "
-                 "deleted, but no deleting fix massflow/mesh of that ID is defined: they stay",
-                 (int)m.second.size(), m.first.c_str());
-        error->warning(FLERR, msg);
-      }
-      continue;
-    }
-    std::vector<int> &list = LIGGGHTS_MCG::MassflowView::marked_list(f);
-    for (int tag : m.second) {
-      const int i = atom->map(tag);
-      if (i >= 0 && i < atom->nlocal && std::find(list.begin(), list.end(), tag) == list.end()) list.push_back(tag);
-    }
-  }
-  restart_marks_.clear();
-}
-
-/* ----------------------------------------------------------------------
-   thermo output
-   vector: 1 entities, 2 represented primary particles (sum of l^3), 3 levels,
-           4 smallest factor present, 5 largest factor present, 6 entities still shrunk,
-           7 refinements so far, 8 coarsenings so far, 9 largest overlap ratio of a growing
-           entity at the last step (overlap / its diameter, global maximum), 10 work done by
-           growth so far [J] (elastic energy its radius increments put into contacts),
-           11-13 translational and rotational kinetic energy [J] and the norm of the angular
-           momentum (spin + orbital about each event's centre of mass) [kg m^2/s] that the
-           refinements so far added, 14-16 the same for the coarsenings, 17 the change of the
-           growers' rotational kinetic energy their growth made so far [J]
-   array:  row k (one per level, in order of appearance): factor, entities, represented
-------------------------------------------------------------------------- */
-
-void FixMcgFactor::tally()
-{
-  if (tally_step_ == update->ntimestep) return;
-  tally_step_ = update->ntimestep;
-  const int nlev = levels_.size();
-  std::vector<double> local(nlev, 0.0), global(nlev, 0.0);
-  const double *const l = fix_factor_->vector_atom;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int k = levels_.find(l[i]);
-    if (k >= 0) local[k] += 1.0;
-  }
-  if (nlev) MPI_Allreduce(local.data(), global.data(), nlev, MPI_DOUBLE, MPI_SUM, world);
-  // shrunk entities and the largest overlap ratio of growers
-  double sl[2] = {0.0, growth_unit_ ? growth_unit_->max_overlap_ratio() : 0.0}, sg[2];
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->radius[i] < regular_radius(i) * (1.0 - mcg::GROWN_TOL)) sl[0] += 1.0;
-  MPI_Allreduce(&sl[0], &sg[0], 1, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&sl[1], &sg[1], 1, MPI_DOUBLE, MPI_MAX, world);
-  n_shrunk_ = sg[0];
-  growth_work_all_ = growth_unit_ ? growth_unit_->work() : 0.0;
-  overlap_ratio_all_ = sg[1];
-  reduce_audit();
-  n_entities_ = n_represented_ = 0.0;
-  std::fill(count_.begin(), count_.end(), 0.0);
-  std::fill(represented_.begin(), represented_.end(), 0.0);
-  for (int k = 0; k < nlev && k < max_levels_; ++k) {
-    count_[k] = global[k];
-    represented_[k] = global[k] * levels_.represented(k);
-    n_entities_ += count_[k];
-    n_represented_ += represented_[k];
-  }
-}
-
-double FixMcgFactor::compute_vector(int n)
-{
-  tally();
-  switch (n) {
-    case 0: return n_entities_;
-    case 1: return n_represented_;
-    case 2: return levels_.size();
-    case 3:
-    case 4: {
-      double lo = 0.0, hi = 0.0;
-      bool any = false;
-      for (int k = 0; k < levels_.size() && k < max_levels_; ++k) {
-        if (count_[k] <= 0.0) continue;
-        const double f = levels_.factor(k);
-        if (!any) { lo = hi = f; any = true; }
-        lo = std::min(lo, f);
-        hi = std::max(hi, f);
-      }
-      return n == 3 ? lo : hi;
-    }
-    case 5: return n_shrunk_;
-    case 6: return (double)nrefine_;
-    case 7: return (double)ncoarsen_;
-    case 8: return overlap_ratio_all_;
-    case 9: return growth_work_all_;
-    case 10: case 13: return audit_all_[n == 10 ? 0 : 1].ke_trans;
-    case 11: case 14: return audit_all_[n == 11 ? 0 : 1].ke_rot;
-    case 16: return growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0;
-    case 12: case 15: {
-      const mcg::Change &c = audit_all_[n == 12 ? 0 : 1];
-      return std::sqrt(c.angular(0) * c.angular(0) + c.angular(1) * c.angular(1) + c.angular(2) * c.angular(2));
-    }
-  }
-  return 0.0;
-}
-
-double FixMcgFactor::compute_array(int row, int col)
-{
-  tally();
-  if (row >= levels_.size()) return 0.0;
-  switch (col) {
-    case 0: return levels_.factor(row);
-    case 1: return count_[row];
-    case 2: return represented_[row];
-  }
-  return 0.0;
-}

@@ -29,6 +29,7 @@ FixStyle(mcg/factor,FixMcgFactor)
 #include "audit.h"
 #include "cg_levels.h"
 #include "mcg_entities.h"
+#include "mcg_ledger.h"
 #include "mcg_model_check.h"
 #include <string>
 #include <vector>
@@ -114,7 +115,7 @@ class FixMcgFactor : public Fix {
   // physics/audit.h); summed over the ranks when reported
   void audit(ZoneOp op, const mcg::Change &c) { audit_[op == ZoneOp::Refine ? 0 : 1].accumulate(c); }
   // the MCG fixes report the net change of the atom count they made (global, collective)
-  void count_entities(bigint net) { created_ += net; }
+  void count_entities(bigint net) { ledger_.count_created(net); }
 
   // factors the MCG fixes will create (zone targets, adapt's ladder ends), announced at their
   // init: the contact models check the time step for them at the start of the run
@@ -133,23 +134,17 @@ class FixMcgFactor : public Fix {
   void refresh_min_mass();
   void tally();
   void error_all_from_any(bool mine, const char *msg);
-  void check_lost(bool setup, bigint inserted, bigint present);
-  double outlet_deletions() const;
+
  public:
   // the outlets that delete atoms (fix massflow/mesh delete_atoms yes), found at init
-  const std::vector<class FixMassflowMesh *> &outlets() const { return outlets_; }
+  const std::vector<class FixMassflowMesh *> &outlets() const { return ledger_.outlets(); }
 
  private:
-  std::vector<class FixMassflowMesh *> outlets_;
 
   // growth (only with the 'growth' keyword)
   double growth_;                   // overlap threshold, fraction of the current diameter
   LIGGGHTS_MCG::Growth *growth_unit_;
-  bool lost_error_;                 // entities lost: error (else warning)
-  bigint expected_;                 // atoms there should be (own count, see check_lost)
-  bigint created_ = 0;              // net atoms made by the MCG fixes since the last check
-  static const int MAX_NAMED = 5;   // lost entities named in the report
-  std::vector<double> leaving_;     // tag, x, y, z, factor of atoms outside a fixed boundary
+  LIGGGHTS_MCG::EntityLedger ledger_;  // lost entities, outlets' deletions (mcg_ledger.h)
   int n_cg_models_;
   LIGGGHTS_MCG::ContactTable *pair_table_;
   LIGGGHTS_MCG::ModelLaws laws_;
@@ -161,11 +156,6 @@ class FixMcgFactor : public Fix {
   void check_models();            // every factor present meets a hooke/cg model, one law
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
-  double deleted_by_outlets_;  // atoms deleted by fix massflow/mesh so far
-  // atoms a deleting outlet had counted but not yet deleted when the restart file was
-  // written (fix massflow/mesh does not keep them), by the outlet's fix ID: handed back at setup
-  std::vector<std::pair<std::string, std::vector<int>>> restart_marks_;
-  void restore_marks();
   double t_run_start_;  // wall time at the run's start
   bigint growth_builds_;  // neighbour builds growth asked for in this run (it ran into the skin)
   bigint moved_builds_;   // of which because a grower had moved past its skin since a look

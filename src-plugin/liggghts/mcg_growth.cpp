@@ -14,6 +14,7 @@
 #include "fix_neighlist_mesh.h"
 #include "fix_wall_gran.h"
 #include "force.h"
+#include "mcg_args.h"
 #include "mcg_contact_table.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -26,6 +27,47 @@
 using namespace LIGGGHTS_MCG;
 
 static const double SHRUNK = 1.0 - mcg::GROWN_TOL;  // radius below this fraction of the regular one: growing
+
+// relax rule: 0.1 % of the diameter per collision time, chosen on the rectangular hopper
+// (validation/README.md): 1.5 % (the paper's threshold as a rate) stirred the bed (+30 %)
+static const double DEFAULT_GROWTH_RATE = 0.0003;
+
+int Growth::Settings::parse(const FixArgs &a, char **arg, int iarg)
+{
+  const char *k = arg[iarg];
+  if (strcmp(k, "growth") == 0) {
+    threshold = a.number_in(iarg, 0.0, 0.5, "an overlap threshold (a fraction of the diameter)");
+  } else if (strcmp(k, "growth_steps") == 0) {
+    steps = a.steps(iarg);
+  } else if (strcmp(k, "growth_lists") == 0) {
+    regular_lists = !a.second_of(iarg, "regular", "skin");
+  } else if (strcmp(k, "growth_reneighbor") == 0) {
+    reneigh_gap = a.steps(iarg);
+  } else if (strcmp(k, "growth_rule") == 0) {
+    if (!mcg::parse_growth_rule(a.value(iarg, "'relax', 'threshold' or 'free'"), rule))
+      a.fail(std::string("keyword 'growth_rule' expects 'relax', 'threshold' or 'free', got '") + arg[iarg + 1] + "'");
+  } else if (strcmp(k, "growth_every") == 0) {
+    every = a.steps(iarg);
+  } else if (strcmp(k, "growth_spin") == 0) {
+    keep_spin = !a.second_of(iarg, "keep", "omega");
+  } else if (strcmp(k, "growth_rate") == 0) {
+    rate = a.number_in(iarg, 0.0, 1.0, "a fraction of the diameter per collision time", true);
+    rate_given = true;
+  } else {
+    return 0;
+  }
+  return 2;
+}
+
+void Growth::Settings::finish(const FixArgs &a)
+{
+  if (threshold > 0.0) {
+    if (!rate_given) rate = DEFAULT_GROWTH_RATE;
+    if (rule == mcg::GrowthRule::Threshold) rate = -1.0;
+  } else if (rate_given || steps > 1) {
+    a.fail("'growth_rate' and 'growth_steps' need 'growth <threshold>'");
+  }
+}
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
   Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), slack_(0.0), near_ok_(false), walls_dirty_(true),

@@ -51,6 +51,8 @@ class PrimitiveWall;
 
 namespace LIGGGHTS_MCG {
 
+class FixArgs;
+
 using namespace LAMMPS_NS;
 
 class Growth : protected Pointers {
@@ -65,6 +67,13 @@ class Growth : protected Pointers {
     bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
     int every = 10;          // relax and free: growth evaluated every this many steps (and
                              // right after each neighbour build), by the steps since the last look
+    bool rate_given = false;
+
+    /* fix mcg/factor's 'growth' and 'growth_*' keywords: reads the one at arg[iarg], returns
+       the words it took (0: not one of them) */
+    int parse(const FixArgs &a, char **arg, int iarg);
+    /* after the last keyword: the defaults that depend on others, and their consistency */
+    void finish(const FixArgs &a);
   };
 
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
