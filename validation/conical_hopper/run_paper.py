@@ -6,6 +6,7 @@ checkpointed stretches.
   validation/conical_hopper/run_paper.py [--np 2] [--tend 1.0] [--only NAME ...] [--nice 10]
   validation/conical_hopper/run_paper.py --reference   (the CG l = 2 bed for the cost protocol)
   validation/conical_hopper/run_paper.py --collect
+  validation/conical_hopper/run_paper.py --small --tend 0.1 --np 1   (the reduced size, for cost_small.json)
 
 Each variant runs in paper_runs/<name>/ (not committed: restart files); 8/4/2 (1) and (2) share
 one fill at l = 8 (paper_runs/fill_l8/), 16/8/4 has its own at l = 16. Started again, the
@@ -75,13 +76,15 @@ def run(args):
                             int(round(REF_TFILL / DT)), DT, REF_FLOW, args.nice)
         print("cg2: discharged for %.3f s" % t, flush=True)
         return
+    size = "small" if args.small else "paper"
+    pre = "small_" if args.small else ""
     for name in args.only or list(VARIANTS):
         label, l, z1, z2, _, _ = VARIANTS[name]
-        fill_dir = os.path.join(RUNS, "fill_l%d" % l)
+        fill_dir = os.path.join(RUNS, "%sfill_l%d" % (pre, l))
         print("%s: fill at l = %d in %s" % (name, l, os.path.relpath(fill_dir, ROOT)), flush=True)
-        opened = longrun.fill(EXAMPLE, fill_dir, "in.conical_hopper", dict(COMMON, l=l), args.np, args.nice)
-        run_dir = os.path.join(RUNS, name)
-        var = dict(COMMON, l=l, z1=z1, z2=z2, ckpt=args.ckpt)
+        opened = longrun.fill(EXAMPLE, fill_dir, "in.conical_hopper", dict(COMMON, l=l, size=size), args.np, args.nice)
+        run_dir = os.path.join(RUNS, pre + name)
+        var = dict(COMMON, l=l, z1=z1, z2=z2, ckpt=args.ckpt, size=size)
         t = longrun.advance(EXAMPLE, run_dir, "in.conical_hopper", var, args.np, opened, NOPEN, DT, args.tend,
                             args.nice)
         print("%s: discharged for %.3f s" % (name, t), flush=True)
@@ -162,6 +165,9 @@ def main():
     ap.add_argument("--only", nargs="*", choices=list(VARIANTS))
     ap.add_argument("--nice", type=int, default=0, help="run the stretches at this niceness")
     ap.add_argument("--collect", action="store_true")
+    ap.add_argument("--small", action="store_true",
+                    help="the same variants at the reduced size (paper_runs/small_<name>/): their checkpoints "
+                         "time the reduced size by the cost protocol (cost_small.json)")
     ap.add_argument("--reference-small", action="store_true",
                     help="run the reduced size's CG l = 2 to 0.1 s of discharge (cost per grain-step in flow)")
     ap.add_argument("--reference", action="store_true",
