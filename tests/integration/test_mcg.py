@@ -41,6 +41,7 @@ variable etot equal ke+c_rke
 variable px equal mass(all)*vcm(all,x)
 variable py equal mass(all)*vcm(all,y)
 variable pz equal mass(all)*vcm(all,z)
+variable pe equal mass(all)*9.81*xcm(all,z)
 thermo_style custom step atoms ke c_rke v_etot
 thermo 10000
 """.format(boundary=boundary, lx=lx, ly=ly, lz=lz, kn=KN, mu=mu, dp=DP, growth=growth, law=law, dt=dt, skin=skin, gs=growth_steps,
@@ -93,6 +94,28 @@ def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
     return n_children * z * KN * threshold * d_child * 0.5 * (1 - start) * d_child
 
 
+# what may feed the kinetic energy, sampled with it (columns appended to a track): the work
+# growth did on contacts, what the refinements and coarsenings added (the audit, translation
+# and rotation), what growth did to the growers' spin, and the potential energy (gravity)
+BUDGET = "f_cg[10] f_cg[11] f_cg[12] f_cg[14] f_cg[15] f_cg[17] v_pe"
+
+
+def assert_energy_budget(tc, rows, ke_col, e0, pe0, gravity=True):
+    """Energy can only be dissipated: at every sample the kinetic energy is at most the initial
+    e0, plus growth's work, plus what the level changes added, plus the potential energy given
+    up since (the last 7 columns of each row, BUDGET). Up to 1 % of the largest budget: the
+    velocity-Verlet energy error at contacts (measured: 5e-10 J of budgets above 1e-5 J). Break
+    caught: an injection of energy that neither the audit nor growth's work accounts for (a
+    child born overlapping a neighbour it did not inherit, a spin added without the audit)."""
+    worst, top = -1e300, 0.0
+    for r in rows:
+        w, kr1, kr2, kc1, kc2, grot, pe = r[-7:]
+        budget = e0 + w + kr1 + kr2 + kc1 + kc2 + grot + ((pe0 - pe) if gravity else 0.0)
+        top = max(top, budget)
+        worst = max(worst, r[ke_col] - budget)
+    tc.assertLess(worst, 0.01 * top, "kinetic energy above its budget by %g J (budget up to %g J)" % (worst, top))
+
+
 class RefineDenseBed(unittest.TestCase):
     """Hard case 1: refine every grain of a dense settled bed at once."""
 
@@ -104,18 +127,19 @@ run 70000
 region core block 0 0.012 0 0.012 0.004 0.012 units box
 variable phi equal count(all,core)*{vg}/(0.012*0.012*0.008)
 print "MCG phi $(v_phi)"
-""".format(vg=math.pi / 6 * 0.002 ** 3) + STATE.format(tag="before") + """
+""".format(vg=math.pi / 6 * 0.002 ** 3) + STATE.format(tag="before") + 'print "MCG e0 $(v_etot) $(v_pe)"\n' + """
 unfix m4
 fix  m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
 region everything block INF INF INF INF INF INF units box
 fix ref all mcg/refine region everything target 1 every 100
-fix track all ave/time 10 1 10 v_etot c_dmax f_cg[6] f_cg[9] file track.txt
+fix track all ave/time 10 1 10 v_etot c_dmax f_cg[6] f_cg[9] {budget} file track.txt
 run {steps}
-""".format(steps=steps) + STATE.format(tag="after") + 'print "MCG work $(f_cg[10]) $(f_cg[9])"\n'
+""".format(steps=steps, budget=BUDGET) + STATE.format(tag="after") + 'print "MCG work $(f_cg[10]) $(f_cg[9])"\n'
         wd, out = H.run(s, files={"floor.stl": floor_stl(0.012, 0.012)} if mesh else None)
         b, a = state(out, "before"), state(out, "after")
         a["work"], a["ratio"] = H.marked(out, "work")
         phi = H.marked(out, "phi")[0]
+        b["e0"], b["pe0"] = H.marked(out, "e0")
         tr = series(os.path.join(wd, "track.txt"))
         return b, a, phi, tr
 
@@ -141,10 +165,16 @@ run {steps}
         e = [r[1] for r in tr]
         dmax = [r[2] for r in tr]
         w = work_bound(a["n"], DP, threshold)
-        # bounds: kinetic energy peak below 10% of the growth rule's work bound; the largest
-        # overlap below (10 thresholds + 1%) of the child diameter; the bed at rest again
-        self.assertLess(max(e), 0.1 * w, "KE peak %g vs work bound %g" % (max(e), w))
-        self.assertLess(max(dmax) / DP, 10 * threshold + 0.01, "largest overlap %g" % max(dmax))
+        # the kinetic energy within what growth, the refinements and gravity fed in (measured
+        # peaks: 1.1e-5 to 9.5e-4 J, 0.2 to 0.4 of their budgets at that time)
+        assert_energy_budget(self, tr, 1, b["e0"], b["pe0"])
+        # the largest overlap, of the child diameter: the relax rule never pushes past its cap,
+        # so the cap plus the bed's weight (below 1 %; measured 0.52 % at the cap 0.1 %, 0.79 %
+        # at 1.5 %); the paper's threshold rule jumps to the cap at every look and overshoots
+        # (measured 4.3 caps at 1.5 %, 9.5 at 0.1 %): 5 caps + 1 %
+        relax = rule != "threshold"
+        cap = threshold + 0.01 if relax else 5 * threshold + 0.01
+        self.assertLess(max(dmax) / DP, cap, "largest overlap %g of the child diameter" % (max(dmax) / DP))
         self.assertLess(e[-1], 1e-2 * max(e), "bed did not settle again")
         # the growth work reported is positive and within the rule's bound
         self.assertGreater(a["work"], 0.0)
@@ -420,19 +450,23 @@ fix mr all ave/time 1 1 1 c_mrmin c_mrmax file mr.txt
         s = base(lz=0.02, growth=0.015) + fill(0.001, 0.3, 0.001, 0.019)
         s += """
 run 40000
+run 0 post no
+print "MCG e0 $(v_etot) $(v_pe)"
 region all2 block INF INF INF INF INF INF units box
 fix coarse all mcg/coarsen region all2 target {t} every 200
-fix track all ave/time 100 1 100 v_etot c_dmax file track.txt
+fix track all ave/time 100 1 100 v_etot c_dmax {budget} file track.txt
 run 30000
-""".format(t=2 ** (2 / 3)) + LEVELS.format(tag="lev") + STATE.format(tag="after")
+""".format(t=2 ** (2 / 3), budget=BUDGET) + LEVELS.format(tag="lev") + STATE.format(tag="after")
         wd, out = H.run(s)
+        e0, pe0 = H.marked(out, "e0")
         lev = levels_of(out, "lev")
         a = state(out, "after")
         self.assertTrue(round(2 ** (2 / 3), 6) in lev and len(lev) >= 2, "levels %s" % lev)
         self.assertEqual(sum(n * round(l ** 3) for l, n in lev.items()), a["rep"])
         tr = series(os.path.join(wd, "track.txt"))
-        self.assertLess(max(r[2] for r in tr) / DP, 0.15 + 0.01)
-        self.assertLess(max(r[1] for r in tr), 0.1 * work_bound(a["rep"], DP, 0.015))
+        # relax rule at the cap 1.5 %: the cap plus the bed's weight
+        self.assertLess(max(r[2] for r in tr) / DP, 0.015 + 0.01)
+        assert_energy_budget(self, tr, 1, e0, pe0)
 
         l5 = 2 ** (5 / 3)
         s = base(lx=0.03, ly=0.03, lz=0.03, boundary="p p p", gravity=False, floor=False)
@@ -469,20 +503,24 @@ compute rad all property/atom radius
 variable wo1 atom c_rad-x
 variable wo2 atom x+c_rad-0.012
 compute wmax all reduce max v_wo1 v_wo2
-fix wb all ave/time 10 1 10 v_xmin v_zmin c_dmax c_wmax[1] c_wmax[2] file wb.txt
+fix wb all ave/time 10 1 10 v_xmin v_zmin c_dmax c_wmax[1] c_wmax[2] v_etot {budget} file wb.txt
 run 10000
-""" + STATE.format(tag="after")
+""".format(budget=BUDGET) + STATE.format(tag="after")
+        s = s.replace("run 40000\n", "run 40000\nrun 0 post no\nprint \"MCG e0 $(v_etot) $(v_pe)\"\n", 1)
         wd, out = H.run(s, files=files)
+        e0, pe0 = H.marked(out, "e0")
         a = state(out, "after")
         wb = series(os.path.join(wd, "wb.txt"))
         self.assertGreater(a["nref"], 100)
         self.assertGreater(min(r[1] for r in wb), 0.0)
         self.assertGreater(min(r[2] for r in wb), 0.0)
-        self.assertLess(max(r[3] for r in wb) / DP, 0.15 + 0.01)
-        # growers beside the side walls respect them as they do their neighbours (a look
+        # relax rule at the cap 1.5 %: the cap plus the bed's weight, between grains and at the
+        # walls (growers beside the side walls respect them as they do their neighbours: a look
         # resolves only the walls a grower can reach before its near lists are taken again)
+        self.assertLess(max(r[3] for r in wb) / DP, 0.015 + 0.01)
         wo = max(max(r[4], r[5]) for r in wb)
-        self.assertLess(wo / DP, 0.15 + 0.01, "largest side-wall overlap %g" % wo)
+        self.assertLess(wo / DP, 0.015 + 0.01, "largest side-wall overlap %g" % wo)
+        assert_energy_budget(self, wb, 6, e0, pe0)
 
 
 class FastAndTimestep(unittest.TestCase):
@@ -495,16 +533,16 @@ class FastAndTimestep(unittest.TestCase):
         s += """
 region zone block INF INF INF INF 0 0.02 units box
 fix fine all mcg/refine region zone target 1 every 5
-fix track all ave/time 5 1 5 v_etot c_dmax file track.txt
+fix track all ave/time 5 1 5 v_etot c_dmax {budget} file track.txt
 run 15000
-""" + STATE.format(tag="after")
+""".format(budget=BUDGET) + STATE.format(tag="after")
         wd, out = H.run(s)
         a = state(out, "after")
         tr = series(os.path.join(wd, "track.txt"))
         e0 = 12 * 0.5 * 8 * MP * 25.0
         self.assertEqual(a["nref"], 12)
-        # energy comes only from the impact and the growth rule's bounded work
-        self.assertLess(max(r[1] for r in tr), e0 + work_bound(96, DP, 0.015))
+        # energy comes only from the flight, growth's work and the refinements (no gravity)
+        assert_energy_budget(self, tr, 1, e0, 0.0, gravity=False)
         # head-on wall impact of a 1 mm grain at 5 m/s: delta = v sqrt(m/kn)*exp(..) ~ 18%
         self.assertLess(max(r[2] for r in tr) / DP, 0.25)
 
