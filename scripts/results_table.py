@@ -7,8 +7,10 @@ drift from them).
 
 Rows: the conical hopper at the paper's size (validation/conical_hopper/paper.csv for the
 rates, cost_paper.csv for the cost protocol's t_n against the paper-size lattice reference,
-cost_paper_vs_small.csv for the estimate against the reduced reference in full flow, scaled
-to the paper-size reference's grains), with the paper's numbers beside ours.
+cost_small.csv for the estimate against the reduced reference in full flow, scaled to the
+paper-size reference's grains), with the paper's numbers beside ours; the rows are the
+variants as the example runs them (neighbour style bin) unless a row of style multi is in the
+cost files, which then gives the cost (the faster, as a user would choose it).
 """
 import argparse
 import csv
@@ -29,16 +31,18 @@ def rows(path):
 def table():
     rates = rows(os.path.join(CONICAL, "paper.csv"))
     cost = rows(os.path.join(CONICAL, "cost_paper.csv"))
-    flow = rows(os.path.join(CONICAL, "cost_paper_vs_small.csv"))
+    flow = rows(os.path.join(CONICAL, "cost_small.csv"))
     ref_flow = float(flow["cg2_small"]["cost_cpu_s_per_sim_s"]) * float(cost["cg2"]["entities"]) / \
         float(flow["cg2_small"]["entities"])
     out = ["| conical hopper, paper's size | discharged | delta (ours) | delta (paper) | entities / CG-2 | "
            "t_n (ours: bound; est.) | t_n (paper) |", "|---|---|---|---|---|---|---|"]
     for name, r in rates.items():
-        c = cost.get(name, {})
+        key = name + "_multi" if name + "_multi" in cost else name
+        c = cost.get(key, {})
         t = float(r["t_discharged_s"])
         delta = "%+.3f" % float(r["delta_vs_reduced_cg2"]) if t >= 0.3 else "(running)"
-        est = ("; %.2g" % (float(flow[name]["cost_cpu_s_per_sim_s"]) / ref_flow)) if name in flow else ""
+        fkey = name + "_multi" if name + "_multi" in flow else name
+        est = ("; %.2g" % (float(flow[fkey]["cost_cpu_s_per_sim_s"]) / ref_flow)) if fkey in flow else ""
         out.append("| %s | %.2f s | %s | %+.3f | %s | %s%s | %s |" % (
             r["label"], t, delta, float(r["paper_delta"]),
             ("%.2g" % float(c["entity_step_ratio"])) if c else "",

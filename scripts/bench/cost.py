@@ -14,7 +14,7 @@ Each variant starts from a restart file of its own run at the same point of the 
 same fill left in the hopper: the ladders write a checkpoint there) and runs `window_steps`
 steps with the example's `-var cont 1` (a variant may give its own "window" in steps: the cost
 is per simulated second, so windows of different lengths compare); paths are relative to the
-spec file. The runs are
+spec file (a variant's "binary", relative to the checkout, times another build). The runs are
 interleaved (reference, variant 1, variant 2, ..., then again, `--reps` times) and go to a pool
 of `--jobs` workers, each pinned to a core of its own (one job per core, nothing else should run).
 
@@ -64,6 +64,8 @@ def one_run(spec_dir, example, v, window, core, keep):
     window = int(v.get("window", window))
     tend = (step - nopen + window) * dt
     binary = os.environ.get("LIGGGHTS_BIN", os.path.join(ROOT, "build", "liggghts"))
+    if "binary" in v:  # an A/B of two builds: the variant's own (relative to the checkout)
+        binary = os.path.join(ROOT, v["binary"])
     cmd = [binary, "-in", v.get("script", "in.%s" % example), "-echo", "none", "-log", os.path.join(wd, "log"),
            "-var", "out", wd, "-var", "cont", "1", "-var", "restartfile", restart, "-var", "tend", "%.9g" % tend,
            "-var", "ckpt", "0"]
