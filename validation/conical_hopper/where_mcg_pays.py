@@ -72,7 +72,8 @@ def main():
     out = []
     colours = {"mcg842": "C0", "mcg842b": "C1", "mcg1684": "C2"}
     for name, (ptn, label) in PAPER.items():
-        pe = float(paper[name]["per_entity"]) if name in paper else 1.0
+        key = name + "_multi" if name + "_multi" in paper else name  # the example's default for MCG
+        pe = float(paper[key]["per_entity"]) if key in paper else 1.0
         xs, ys = [], []
         for Dmm in range(10, 61, 2):
             D = Dmm * 1e-3
@@ -89,6 +90,7 @@ def main():
         ax.plot([g_small], [r_small * pe], "x", color=colours[name])
         for rows, marker in ((small, "o"), (paper, "s")):
             key = ("small_" + name) if rows is small else name
+            key = key + "_multi" if key + "_multi" in rows else key
             if key in rows:
                 ax.plot([float(rows[key]["entities"]) / float(rows[key]["entity_step_ratio"])],
                         [float(rows[key]["t_n"])], marker, color=colours[name], mfc="none" if marker == "o" else None)
