@@ -10,7 +10,8 @@ rates, cost_paper.csv for the cost protocol's t_n against the paper-size lattice
 cost_small.csv for the estimate against the reduced reference in full flow, scaled to the
 paper-size reference's grains), with the paper's numbers beside ours; the rows are the
 variants as the example runs them (neighbour style bin) unless a row of style multi is in the
-cost files, which then gives the cost (the faster, as a user would choose it).
+cost files (the conical example's MCG default), which then gives the cost; and the
+rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv).
 """
 import argparse
 import csv
@@ -21,6 +22,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 README = os.path.join(ROOT, "README.md")
 BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
 CONICAL = os.path.join(ROOT, "validation", "conical_hopper")
+RECT_PRIMARIES = 262272   # primaries the paper box's MCG fill represents (its opening line)
+RECT_PAPER_RATE = 0.17    # kg/s, the paper's no CG (Table 2)
+RECT_PAPER_DELTA = -0.018  # the paper's MCG 4/2/1 (Table 2)
 
 
 def rows(path):
@@ -34,7 +38,7 @@ def table():
     flow = rows(os.path.join(CONICAL, "cost_small.csv"))
     ref_flow = float(flow["cg2_small"]["cost_cpu_s_per_sim_s"]) * float(cost["cg2"]["entities"]) / \
         float(flow["cg2_small"]["entities"])
-    out = ["| conical hopper, paper's size | discharged | delta (ours) | delta (paper) | entities / CG-2 | "
+    out = ["| at the paper's size | discharged | delta (ours) | delta (paper) | entities / reference | "
            "t_n (ours: bound; est.) | t_n (paper) |", "|---|---|---|---|---|---|---|"]
     for name, r in rates.items():
         key = name + "_multi" if name + "_multi" in cost else name
@@ -43,10 +47,21 @@ def table():
         delta = "%+.3f" % float(r["delta_vs_reduced_cg2"]) if t >= 0.3 else "(running)"
         fkey = name + "_multi" if name + "_multi" in flow else name
         est = ("; %.2g" % (float(flow[fkey]["cost_cpu_s_per_sim_s"]) / ref_flow)) if fkey in flow else ""
-        out.append("| %s | %.2f s | %s | %+.3f | %s | %s%s | %s |" % (
+        out.append("| conical hopper: %s | %.2f s | %s | %+.3f | %s | %s%s | %s |" % (
             r["label"], t, delta, float(r["paper_delta"]),
             ("%.2g" % float(c["entity_step_ratio"])) if c else "",
             ("<= %.2g" % float(c["t_n"])) if c else "", est, r["paper_t_norm"]))
+    # the rectangular hopper in the paper's box: no delta and no t_n until its no-CG run exists
+    rect = os.path.join(ROOT, "validation", "rectangular_hopper", "paper.csv")
+    if os.path.exists(rect):
+        for name, r in rows(rect).items():
+            if name == "nocg":
+                continue
+            primaries = RECT_PRIMARIES
+            out.append("| rectangular hopper: %s | %.2f s | (no CG in the box yet; %.3g kg/s against "
+                       "the paper's no CG %.2g) | %+.3f | %.2g (of no CG) | (no flowing reference yet) | |" % (
+                           r["label"], float(r["t_discharged_s"]), float(r["rate_kg_s"]), RECT_PAPER_RATE,
+                           RECT_PAPER_DELTA, float(r["entities_mean"]) / primaries))
     return "\n".join(out)
 
 
