@@ -22,7 +22,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 README = os.path.join(ROOT, "README.md")
 BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
 CONICAL = os.path.join(ROOT, "validation", "conical_hopper")
-RECT_PRIMARIES = 262272   # primaries the paper box's MCG fill represents (its opening line)
 RECT_PAPER_RATE = 0.17    # kg/s, the paper's no CG (Table 2)
 RECT_PAPER_DELTA = -0.018  # the paper's MCG 4/2/1 (Table 2)
 
@@ -57,7 +56,7 @@ def table():
         for name, r in rows(rect).items():
             if name == "nocg":
                 continue
-            primaries = RECT_PRIMARIES
+            primaries = float(r["primaries_at_opening"])
             out.append("| rectangular hopper: %s | %.2f s | (no CG in the box yet; %.3g kg/s against "
                        "the paper's no CG %.2g) | %+.3f | %.2g (of no CG) | (no flowing reference yet) | |" % (
                            r["label"], float(r["t_discharged_s"]), float(r["rate_kg_s"]), RECT_PAPER_RATE,

@@ -154,3 +154,33 @@ def advance(example_dir, run_dir, script, variables, np_, start, nopen, dt, tend
     if rc != 0:
         raise RuntimeError("stretch %d in %s stopped (rc %d): see stdout.%d.txt there" % (seg, run_dir, rc, seg))
     return (step + done - nopen) * dt
+
+
+def summary(fill_dir, run_dir):
+    """what the stretches of a run (its fill's and its own segments.csv) cost and ran on:
+    fill and discharge CPU seconds, discharge steps, wall seconds, revisions, machines"""
+    segs = []
+    for d in (fill_dir, run_dir):
+        p = os.path.join(d, "segments.csv")
+        if os.path.exists(p):
+            with open(p) as f:
+                segs += list(csv.DictReader(f))
+    dis = [s for s in segs if s["segment"] != "fill"]
+    return dict(fill_cpu_s=sum(float(s["cpu_s"]) for s in segs if s["segment"] == "fill"),
+                discharge_cpu_s=sum(float(s["cpu_s"]) for s in dis),
+                discharge_steps=sum(int(s["steps"]) for s in dis),
+                wall_s=sum(float(s["wall_s"] or 0.0) for s in segs),
+                revisions="/".join(sorted(set(s["revision"] for s in segs))),
+                machine="/".join(sorted(set(s["machine"] for s in segs))))
+
+
+def opening_primaries(fill_dir):
+    """the primary particles the fill held at the opening (its 'MCG opening with N primary
+    particles' line), or None"""
+    p = os.path.join(fill_dir, "stdout.fill.txt")
+    if os.path.exists(p):
+        for line in open(p, errors="replace"):
+            m = re.match(r"MCG opening with ([0-9.eE+]+) primary particles", line)
+            if m:
+                return int(float(m.group(1)))
+    return None

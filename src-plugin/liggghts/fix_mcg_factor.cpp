@@ -24,7 +24,6 @@
 
 #include "mcg_args.h"
 #include "mcg_growth.h"
-#include "mcg_massflow.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;

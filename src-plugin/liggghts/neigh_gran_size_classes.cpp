@@ -8,7 +8,6 @@
  * over), only the candidates come from a grid per size class instead of one grid sized for the
  * largest grain. The regular bins are still filled: the mesh walls' lists read them.
  */
-#include <vector>
 
 #include "atom.h"
 #include "error.h"

@@ -104,15 +104,8 @@ def collect(args):
             r, se, t0, t1 = discharge_rate(rec, t0, None, 5)
         except ValueError:
             continue
-        segs = []
-        for f in (os.path.join(RUNS, "fill_l%d" % l, "segments.csv"), os.path.join(RUNS, name, "segments.csv")):
-            if os.path.exists(f):
-                segs += list(csv.DictReader(open(f)))
-        fill_cpu = sum(float(s["cpu_s"]) for s in segs if s["segment"] == "fill")
-        dis = [s for s in segs if s["segment"] != "fill"]
-        dis_cpu = sum(float(s["cpu_s"]) for s in dis)
-        wall = sum(float(s["wall_s"] or 0.0) for s in segs)
-        dis_steps = sum(int(s["steps"]) for s in dis)
+        seg = longrun.summary(os.path.join(RUNS, "fill_l%d" % l), os.path.join(RUNS, name))
+        dis_cpu, dis_steps = seg["discharge_cpu_s"], seg["discharge_steps"]
         lev = os.path.join(RUNS, name, "levels.txt")
         levels = ""
         if os.path.exists(lev):
@@ -124,11 +117,10 @@ def collect(args):
                          delta_vs_reduced_cg2="%+.4f" % ((r - REF_REDUCED) / REF_REDUCED),
                          delta_vs_paper_cg2="%+.4f" % ((r - REF_PAPER) / REF_PAPER), paper_delta=pdelta,
                          entities_mean="%.0f" % (sum(ent) / len(ent)), levels_at_end=levels,
-                         fill_cpu_s="%.0f" % fill_cpu, discharge_cpu_s="%.0f" % dis_cpu,
-                         discharge_steps=dis_steps, wall_s="%.0f" % wall,
+                         fill_cpu_s="%.0f" % seg["fill_cpu_s"], discharge_cpu_s="%.0f" % dis_cpu,
+                         discharge_steps=dis_steps, wall_s="%.0f" % seg["wall_s"],
                          cpu_s_per_sim_s="%.0f" % (dis_cpu / (dis_steps * DT)) if dis_steps else "",
-                         paper_t_norm=ptn, revisions="/".join(sorted(set(s["revision"] for s in segs))),
-                         machine="/".join(sorted(set(s["machine"] for s in segs)))))
+                         paper_t_norm=ptn, revisions=seg["revisions"], machine=seg["machine"]))
         series[name] = rec
     if not rows:
         sys.exit("no paper-size run has records yet")

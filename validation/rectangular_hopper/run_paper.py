@@ -76,19 +76,15 @@ def collect(args):
             r, se, t0, t1 = discharge_rate(rec, min(0.1, t_end / 3), None, 5)
         except ValueError:
             continue
-        segs = []
-        for f in (os.path.join(RUNS, "fill_" + name, "segments.csv"), os.path.join(RUNS, name, "segments.csv")):
-            if os.path.exists(f):
-                segs += list(csv.DictReader(open(f)))
+        seg = longrun.summary(os.path.join(RUNS, "fill_" + name), os.path.join(RUNS, name))
         ent = [x[2] for x in rec if x[0] >= t0]
         rows.append(dict(variant=name, label=label, t_discharged_s="%.3f" % t_end, window_s="%.3f-%.3f" % (t0, t1),
                          rate_kg_s="%.5g" % r, stderr_kg_s="%.2g" % se,
                          delta_vs_paper_nocg="%+.4f" % ((r - PAPER_RATE) / PAPER_RATE),
                          entities_mean="%.0f" % (sum(ent) / len(ent)),
-                         fill_cpu_s="%.0f" % sum(float(s["cpu_s"]) for s in segs if s["segment"] == "fill"),
-                         discharge_cpu_s="%.0f" % sum(float(s["cpu_s"]) for s in segs if s["segment"] != "fill"),
-                         revisions="/".join(sorted(set(s["revision"] for s in segs))),
-                         machine="/".join(sorted(set(s["machine"] for s in segs)))))
+                         primaries_at_opening=longrun.opening_primaries(os.path.join(RUNS, "fill_" + name)) or "",
+                         fill_cpu_s="%.0f" % seg["fill_cpu_s"], discharge_cpu_s="%.0f" % seg["discharge_cpu_s"],
+                         revisions=seg["revisions"], machine=seg["machine"]))
     if not rows:
         sys.exit("no paper-box run has records yet")
     out = os.path.join(HERE, "paper.csv")
