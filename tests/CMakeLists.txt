@@ -58,7 +58,7 @@ set_tests_properties(examples.rectangular_hopper PROPERTIES COST 200)
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
 set_tests_properties(balance.gas balance.discharge factor.factor liggghts_fixes.neighbor_multi
-                     mcg.restart_discharge fuzz.fuzz adapt.adapt transitions.growth_past_skin PROPERTIES PROCESSORS 2)
+                     mcg.restart_discharge fuzz.fuzz adapt.adapt transitions.growth_never_outgrows_its_lists PROPERTIES PROCESSORS 2)
 set_tests_properties(mcg.pairing mcg.conservation PROPERTIES PROCESSORS 3)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)

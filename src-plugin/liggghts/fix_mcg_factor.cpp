@@ -36,7 +36,7 @@ static bool is_number(const char *s)
 
 // the keywords, in the order of the documentation ('extensive' takes IDs up to the next one)
 static const char *const KEYWORDS[] = {"dp", "growth", "growth_rule", "growth_rate", "growth_every", "growth_spin",
-                                       "growth_steps", "growth_lists", "growth_reneighbor", "lost", "max_levels",
+                                       "growth_steps", "lost", "max_levels",
                                        "extensive"};
 
 static bool is_keyword(const char *s)
@@ -61,8 +61,6 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
   ncoarsen_(0),
   tag_floor_(0),
   t_run_start_(0.0),
-  growth_builds_(0),
-  moved_builds_(0),
   fix_factor_(NULL),
   levels_(FACTOR_TOL),
   version_(0),
@@ -207,7 +205,7 @@ double *FixMcgFactor::factor() const { return fix_factor_->vector_atom; }
 int FixMcgFactor::setmask()
 {
   int mask = PRE_NEIGHBOR | PRE_EXCHANGE;
-  if (growth_ > 0.0) mask |= PRE_FORCE | POST_INTEGRATE | END_OF_STEP;
+  if (growth_ > 0.0) mask |= PRE_FORCE | END_OF_STEP;
   return mask;
 }
 
@@ -223,11 +221,6 @@ void FixMcgFactor::init()
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
     growth_unit_->init();
-    // said once per run where the lists cannot be built at the regular radii
-    if (comm->me == 0 && !growth_unit_->lists_note().empty()) {
-      const std::string line = std::string("mcg/factor ") + id + ": " + growth_unit_->lists_note();
-      mcg_log_line(screen, logfile, line.c_str());
-    }
     if (neighbor->delay > 0 || neighbor->every > 1 || !neighbor->dist_check)
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
@@ -254,12 +247,25 @@ bool FixMcgFactor::keeps_spin() const { return growth_unit_ && growth_unit_->set
 
 void FixMcgFactor::setup_pre_force(int)
 {
-  if (!growth_unit_->regular_lists()) growth_unit_->collect();
+  if (!growth_unit_->active()) no_growers();
 }
 
 void FixMcgFactor::pre_force(int)
 {
-  if (neighbor->ago == 0 && !growth_unit_->regular_lists()) growth_unit_->collect();
+  if (neighbor->ago == 0 && !growth_unit_->active()) no_growers();
+}
+
+/* growth without hooke/cg (the pair model restores the growers' radii after each build):
+   an error as soon as something is shrunk (collective) */
+void FixMcgFactor::no_growers()
+{
+  const bigint n = growth_unit_->count_shrunk();
+  if (n > 0) {
+    char msg[300];
+    snprintf(msg, sizeof msg, "fix mcg/factor: %ld entities are below their regular size, but they grow only with "
+             "pair_style gran model hooke/cg (the pair's normal model is another)", (long)n);
+    error->all(FLERR, msg);
+  }
 }
 
 /* lists at the regular radii: the pair's contact model calls this as it starts computing
@@ -270,30 +276,12 @@ void FixMcgFactor::before_pair_forces()
   if (growth_unit_ && growth_unit_->restore()) growth_unit_->collect();
 }
 
-/* growth_lists skin only (at the regular radii nothing can outgrow the lists): after the
-   move, before LIGGGHTS decides on a build: a grower's lists hold while its growth
-   plus displacement since the build stays within half the skin (a look caps its growth there,
-   but it moves on between looks); past it, the lists are built at this step */
-void FixMcgFactor::post_integrate()
-{
-  if (!growth_unit_->regular_lists() && growth_unit_->past_skin()) {
-    next_reneighbor = update->ntimestep;
-    ++growth_builds_;
-    ++moved_builds_;
-  }
-}
-
 void FixMcgFactor::end_of_step()
 {
   if (growth_unit_->restore())
-    error->all(FLERR, "fix mcg/factor: the pair style computed no forces after a neighbour build (the lists "
-                      "at the regular radii need it): use 'growth_lists skin'");
-  bool reneighbor = false;
-  if (!growth_unit_->step(&reneighbor)) return;
-  if (reneighbor) {
-    next_reneighbor = update->ntimestep + 1;
-    ++growth_builds_;  // the same on every rank (step() decides collectively)
-  }
+    error->all(FLERR, "fix mcg/factor: the pair style computed no forces after a neighbour build (growth's lists "
+                      "at the regular radii need the pair's hooke/cg model to give the radii back)");
+  if (!growth_unit_->step()) return;
   comm->forward_comm_fix(this);
 }
 
@@ -324,11 +312,10 @@ void FixMcgFactor::setup(int)
   ledger_.restore_marks();
   if (growth_unit_) growth_unit_->reset_seconds();
   t_run_start_ = MPI_Wtime();
-  growth_builds_ = moved_builds_ = 0;
   // LIGGGHTS' setup builds the primitive walls' lists again after the forces, at the atoms'
   // radii (FixWallGran::setup): where something grows, the lists are built again at the first
   // step, before the first growth look
-  if (growth_unit_ && growth_unit_->regular_lists() && growth_unit_->growers_global() > 0)
+  if (growth_unit_ && growth_unit_->active() && growth_unit_->growers_global() > 0)
     next_reneighbor = update->ntimestep + 1;
 }
 
@@ -508,18 +495,25 @@ void FixMcgFactor::grow_level(int n)
 }
 
 /* ----------------------------------------------------------------------
-   restart: refinement and coarsening counters, growth work, tag floor (factors and radii
-   travel with the atoms)
+   restart: refinement and coarsening counters, growth work, tag floor, the outlets' marks,
+   the level-change audit (factors and radii travel with the atoms)
 ------------------------------------------------------------------------- */
 
 void FixMcgFactor::write_restart(FILE *fp)
 {
   // called on every rank: the outlets' marks are gathered to rank 0
-  std::vector<double> buf = {6.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
+  reduce_audit();  // collective
+  std::vector<double> buf = {7.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
                              (double)tag_floor_};
   ledger_.pack_marks(buf);
   // version 6: the step of the last growth look (a look grows by the steps since the last)
   buf.push_back(growth_unit_ ? (double)growth_unit_->last_look() : -1.0);
+  // version 7: the level-change audit's sums and growth's share of the rotational energy
+  for (const mcg::Change &c : audit_all_) {
+    buf.resize(buf.size() + mcg::Change::COUNT);
+    c.pack(buf.data() + buf.size() - mcg::Change::COUNT);
+  }
+  buf.push_back(growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0);
   if (comm->me != 0) return;
   int n = (int)(buf.size() * sizeof(double));
   fwrite(&n, sizeof(int), 1, fp);
@@ -539,6 +533,14 @@ void FixMcgFactor::restart(char *buf)
   if (version >= 5) {
     const size_t k = ledger_.unpack_marks(d, 5);
     if (version >= 6 && growth_unit_) growth_unit_->set_last_look((bigint)d[k]);
+    if (version >= 7) {
+      // the sums go on from rank 0's share (every rank reads the same buffer)
+      for (int op = 0; op < 2; ++op) {
+        audit_[op] = mcg::Change();
+        if (comm->me == 0) audit_[op].unpack(d + k + 1 + op * mcg::Change::COUNT);
+      }
+      if (growth_unit_) growth_unit_->set_rotational_energy_change(d[k + 1 + 2 * mcg::Change::COUNT]);
+    }
   }
 }
 

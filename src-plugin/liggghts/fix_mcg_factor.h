@@ -1,7 +1,7 @@
 /* liggghts-mcg: per-entity coarse-graining factor.  GPL-2.0-or-later, as LIGGGHTS.
 
    fix ID all mcg/factor dp d1 [d2 ... dN] [growth threshold] [growth_rule relax|threshold]
-                         [growth_rate f] [growth_every N] [growth_spin keep|omega] [growth_steps N] [growth_reneighbor N] [lost warn|error]
+                         [growth_rate f] [growth_every N] [growth_spin keep|omega] [growth_steps N] [lost warn|error]
                          [max_levels M] [extensive ID1 [ID2 ...]]
 
    Stores the CG factor l of every entity in the per-atom property 'cgFactor' (a
@@ -53,7 +53,6 @@ class FixMcgFactor : public Fix {
   void pre_neighbor();
   void setup_pre_force(int);
   void pre_force(int);
-  void post_integrate();
   void end_of_step();
   void pre_exchange();
   void post_run();
@@ -152,13 +151,12 @@ class FixMcgFactor : public Fix {
   std::vector<double> announced_;  // levels the MCG fixes will create (cleared at init)
   mcg::Change audit_all_[2];      // their sums over the ranks (reduce_audit)
   void reduce_audit();
+  void no_growers();  // growth without hooke/cg: an error where something is shrunk (collective)
   void audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const;  // the CG-aware models that connected, and their laws
   void check_models();            // every factor present meets a hooke/cg model, one law
   bigint nrefine_, ncoarsen_;
   int tag_floor_;
   double t_run_start_;  // wall time at the run's start
-  bigint growth_builds_;  // neighbour builds growth asked for in this run (it ran into the skin)
-  bigint moved_builds_;   // of which because a grower had moved past its skin since a look
 
   class FixPropertyAtom *fix_factor_;
   std::vector<std::string> extensive_;  // IDs declared extensive ('extensive')

@@ -56,15 +56,9 @@ void FixMcgFactor::post_run()
     char line[500];
     snprintf(line, sizeof line, "mcg/factor %s: growth rule %s, %.3g s in growth (%.2f%% of the run: %.2f%% collecting "
              "growers' neighbours at the builds, %.2f%% growing), work done by growth %.4g J; %ld refinements, %ld "
-             "coarsenings so far; ",
+             "coarsenings so far",
              id, mcg::growth_rule_name(growth_unit_->settings().rule), t[0], 100.0 * t[0] / total,
              100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
-    const size_t n = strlen(line);
-    if (growth_unit_->regular_lists())
-      snprintf(line + n, sizeof line - n, "neighbour lists built at the growers' regular radii");
-    else
-      snprintf(line + n, sizeof line - n, "growth asked for %ld neighbour builds in this run (%ld for growers moved "
-               "past their skin)", (long)growth_builds_, (long)moved_builds_);
     mcg_log_line(screen, logfile, line);
   }
   reduce_audit();  // collective

@@ -39,10 +39,6 @@ int Growth::Settings::parse(const FixArgs &a, char **arg, int iarg)
     threshold = a.number_in(iarg, 0.0, 0.5, "an overlap threshold (a fraction of the diameter)");
   } else if (strcmp(k, "growth_steps") == 0) {
     steps = a.steps(iarg);
-  } else if (strcmp(k, "growth_lists") == 0) {
-    regular_lists = !a.second_of(iarg, "regular", "skin");
-  } else if (strcmp(k, "growth_reneighbor") == 0) {
-    reneigh_gap = a.steps(iarg);
   } else if (strcmp(k, "growth_rule") == 0) {
     if (!mcg::parse_growth_rule(a.value(iarg, "'relax', 'threshold' or 'free'"), rule))
       a.fail(std::string("keyword 'growth_rule' expects 'relax', 'threshold' or 'free', got '") + arg[iarg + 1] + "'");
@@ -85,12 +81,7 @@ void Growth::init()
   // the radii are restored by the pair's contact model (hooke/cg) when it starts computing
   // forces, after every fix's pre_force: every list of the build (the pair's, and those of
   // the walls, built in their fixes' pre_force in any order) is built at the regular radii
-  lists_note_.clear();
-  regular_lists_ = s_.regular_lists;
-  if (regular_lists_ && !factor_->pair_table()) {
-    regular_lists_ = false;
-    lists_note_ = "the pair's contact model is not hooke/cg: growth keeps within the skin";
-  }
+  active_ = factor_->pair_table() != nullptr;
   inflated_.clear();
   built_ = false;
 }
@@ -98,7 +89,7 @@ void Growth::init()
 void Growth::inflate()
 {
   inflated_.clear();
-  if (!regular_lists_) return;
+  if (!active_) return;
   const double t0 = MPI_Wtime();
   double *const radius = atom->radius;
   const int nall = atom->nlocal + atom->nghost;
@@ -136,6 +127,14 @@ double Growth::kn(int itype, int jtype, int li, int lj) const
   return t ? t->kn_levels(itype, jtype, li, lj) : 0.0;
 }
 
+bigint Growth::count_shrunk() const
+{
+  bigint mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; ++i) mine += atom->radius[i] < factor_->regular_radius(i) * SHRUNK;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return all;
+}
+
 void Growth::collect()
 {
   const double t0 = MPI_Wtime();
@@ -154,7 +153,6 @@ void Growth::collect()
   MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const size_t ng = grow_.size();
   tri_.assign(ng, std::vector<TriRef>());
-  hold_.resize(4 * ng);
   walls_dirty_ = true;
   max_overlap_ratio_ = 0.0;
   near_ok_ = false;
@@ -180,8 +178,6 @@ void Growth::collect()
     for (size_t k = 0; k < ng; ++k) {
       const int i = grow_[k];
       slot_[i] = (int)k;
-      for (int d = 0; d < 3; ++d) hold_[4 * k + d] = atom->x[i][d];
-      hold_[4 * k + 3] = radius[i];
       kii_[k] = kn(type[i], type[i], level[i], level[i]);
       const double tc = kii_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / kii_[k]) : 0.0;
       rate1_[k] = mcg::relax_rate(s_.rate, rreg_[i], update->dt, tc);
@@ -406,33 +402,9 @@ void Growth::collect_wall_neighbours()
   }
 }
 
-bool Growth::past_skin()
+/* each shrunk entity grows as far as the rule and the overlap cap allow */
+bool Growth::step()
 {
-  if (ngrow_global_ == 0 || regular_lists_) return false;
-  const double t0 = MPI_Wtime();
-  int mine = 0;
-  const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
-  const double *const radius = atom->radius;
-  const double half_skin = 0.5 * neighbor->skin;
-  for (size_t k = 0; k < grow_.size() && !mine; ++k) {
-    const int i = grow_[k];
-    const double *const h = &hold_[4 * k];
-    // what growth has left of half the skin, with a margin for the rounding of a look that
-    // grew a grower to exactly its budget
-    const double left = h[3] + half_skin - radius[i] + 1e-9 * half_skin;
-    const double dx = xs[3 * i] - h[0], dy = xs[3 * i + 1] - h[1], dz = xs[3 * i + 2] - h[2];
-    mine = left <= 0.0 || dx * dx + dy * dy + dz * dz > left * left;
-  }
-  int any = 0;
-  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
-  t_ += MPI_Wtime() - t0;
-  return any != 0;
-}
-
-/* each shrunk entity grows as far as the rule, the overlap cap and the skin allow */
-bool Growth::step(bool *reneighbor)
-{
-  *reneighbor = false;
   if (ngrow_global_ == 0) return false;
   // the relax and free rules need not look every step: a grower moves its neighbours by at
   // most rate_step per step, so it is evaluated every s_.every steps and at the step of each
@@ -446,13 +418,11 @@ bool Growth::step(bool *reneighbor)
   const int since = last_eval_ < 0 ? every : (int)std::min<bigint>(std::max<bigint>(now - last_eval_, 1), every);
   last_eval_ = now;
   const double t0 = MPI_Wtime();
-  int skin_used = 0;
   if (walls_dirty_) collect_wall_neighbours();
   if (!grow_.empty() && !near_valid()) select_near();
   double **const x = atom->x;
   double **const omega = atom->omega;
   double *const radius = atom->radius;
-  const double half_skin = 0.5 * neighbor->skin;
   const bool relax = s_.rule == mcg::GrowthRule::Relax;
   ContactTable *const table = factor_->pair_table();
   if (table) {
@@ -476,18 +446,10 @@ bool Growth::step(bool *reneighbor)
     const int *const nb = near_.data() + near_start_[k];
     const int nnb = near_start_[k + 1] - near_start_[k];
     const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
-    // the neighbour lists stay valid while displacement + growth since the build <= skin/2
-    // (lists at the regular radii: no limit)
-    const double *h = &hold_[4 * k];
-    const double budget = regular_lists_ ? HUGE_VAL
-        : h[3] + half_skin - r -
-          std::sqrt((xi0 - h[0]) * (xi0 - h[0]) + (xi1 - h[1]) * (xi1 - h[1]) + (xi2 - h[2]) * (xi2 - h[2]));
-    // the skin left limited the jump to r_new: re-neighbour so that growth can go on
-    auto skin_stops = [&](double r_new) { return r_new < r_reg && r_new >= r + budget - mcg::RADIUS_ROUNDOFF * r_reg; };
     // held at its radius at the last look by neighbour j (an overlap of the allowance or
     // more): while j alone still holds it, it does not grow, whatever the rest of the look
-    // would find; the look stops there (the same radius, spin, work and skin test as the whole
-    // look; only the overlap reported for it is j's)
+    // would find; the look stops there (the same radius, spin and work as the whole look; only
+    // the overlap reported for it is j's)
     if (held_[k] >= 0) {
       const int j = held_[k];
       const double *const xj = xs + 3 * j;
@@ -495,7 +457,6 @@ bool Growth::step(bool *reneighbor)
       const double rj = radius[j];
       g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < rreg_[j] * SHRUNK);
       if (g.held()) {
-        if (skin_stops(r)) skin_used = 1;
         ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
         continue;
       }
@@ -547,7 +508,6 @@ bool Growth::step(bool *reneighbor)
       g.wall(h);
       if (h < r_reg) hw_.push_back(h);
     }
-    g.cap(budget);
     if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
     if (r_new > r) {
@@ -578,19 +538,14 @@ bool Growth::step(bool *reneighbor)
           break;
         }
     }
-    if (skin_stops(r_new)) skin_used = 1;
     ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
   }
   max_overlap_ratio_ = ratio;
-  // collective (ngrow_global_ is the same on all ranks): the neighbour lists are rebuilt
-  // where growth ran into the skin, but no sooner than reneigh_gap steps after the last
-  // build: in a flowing bed some grower is always at its skin, and a build every step would
-  // cost more than the whole growth
-  double mine[3] = {(double)skin_used, work, rot}, all[3];
-  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  work_ += all[1];
-  rot_energy_ += all[2];
-  *reneighbor = all[0] > 0.0 && neighbor->ago + 1 >= s_.reneigh_gap;
+  // collective (ngrow_global_ is the same on all ranks)
+  double mine[2] = {work, rot}, all[2];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  work_ += all[0];
+  rot_energy_ += all[1];
   t_ += MPI_Wtime() - t0;
   return true;
 }

@@ -7,13 +7,11 @@
    changes, and adds up the elastic energy the growth put into the contacts (the work done
    by growth, J). The owning fix sends the ghosts the new radii.
 
-   The neighbour lists (growth_lists): by default every list is built with the shrunk atoms
-   at their regular radii (inflate() before the build, restore() when the pair style starts
-   computing forces), so a grower can never outgrow them and growth has no reason to ask for
-   a build. With 'growth_lists skin' they are built at the current radii: a look then caps
-   growth so that growth plus displacement since the build stays within half the skin, the
-   owning fix forces a re-neighbouring when growth used up the skin, and after every move
-   when a grower has moved past it (past_skin(): LIGGGHTS' own check sees displacement only).
+   The neighbour lists: every list is built with the shrunk atoms at their regular radii
+   (inflate() before the build, restore() when the pair style's hooke/cg model starts
+   computing forces), so a grower can never outgrow them and growth never asks for a build.
+   Growth therefore needs hooke/cg as the pair's normal model (active(): the pair's contact
+   table is there); without it, a shrunk entity is an error.
 
    A look visits only each grower's near neighbours: those that may come within its reach
    (its regular radius plus theirs, see step()) before some atom has moved by half a slack
@@ -62,8 +60,6 @@ class Growth : protected Pointers {
     mcg::GrowthRule rule = mcg::GrowthRule::Relax;
     double rate = -1.0;      // relax: fraction of the regular diameter per collision time (< 0: threshold)
     int steps = 1;           // at most r_reg / steps per step
-    int reneigh_gap = 10;    // fewest steps between neighbour builds forced by growth (lists within the skin)
-    bool regular_lists = true;  // the neighbour lists built at the growers' regular radii (else within the skin)
     bool keep_spin = true;   // I omega kept while growing (else omega kept: for comparison)
     int every = 10;          // relax and free: growth evaluated every this many steps (and
                              // right after each neighbour build), by the steps since the last look
@@ -79,31 +75,28 @@ class Growth : protected Pointers {
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
 
   const Settings &settings() const { return s_; }
-  void init();     // the primitive walls of this run, and how the lists are built
-  /* lists at the regular radii (regular_lists(), this run): before a neighbour build
-     (pre_neighbor), every shrunk local and ghost atom takes its regular radius; when the pair
-     style starts computing forces (after every fix's pre_force, where the walls build their
-     lists), restore() gives the radii back. A grower then never outgrows its lists: no skin
-     budget, no builds asked for. */
+  void init();     // the primitive walls of this run; whether the pair's model is hooke/cg
+  /* lists at the regular radii: before a neighbour build (pre_neighbor), every shrunk local
+     and ghost atom takes its regular radius; when the pair style starts computing forces
+     (after every fix's pre_force, where the walls build their lists), restore() gives the
+     radii back. A grower then never outgrows its lists. */
   void inflate();
   bool restore();  // true at the first call after a build (the same on every rank)
-  bool regular_lists() const { return regular_lists_; }
-  const std::string &lists_note() const { return lists_note_; }  // why not, this run
+  bool active() const { return active_; }  // this run: the pair's model is hooke/cg
   void collect();  // after a neighbour build: the local growers and their neighbours
+  bigint count_shrunk() const;  // entities below their regular size, all ranks (collective)
   /* one growth step of every local grower; returns true when some rank grew (collective:
-     then the ghosts need the new radii); asks for a re-neighbouring through *reneighbor */
-  bool step(bool *reneighbor);
-  /* some grower (on any rank) has grown and moved by more than half the skin since the last
-     neighbour build, its lists no longer safe (collective; only while something grows) */
-  bool past_skin();
+     then the ghosts need the new radii) */
+  bool step();
 
   bigint growers_global() const { return ngrow_global_; }
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   double work() const { return work_; }         // J, done by all growers so far (same on every rank)
   // J, the change of the growers' rotational energy their growth made so far (negative with
-  // I omega kept: L^2 / (2 I) falls as I grows); same on every rank, not in restart files
+  // I omega kept: L^2 / (2 I) falls as I grows); same on every rank
   double rotational_energy_change() const { return rot_energy_; }
   void set_work(double w) { work_ = w; }        // restart
+  void set_rotational_energy_change(double e) { rot_energy_ = e; }  // restart
   bigint last_look() const { return last_eval_; }   // step of the last look (-1: none yet)
   void set_last_look(bigint step) { last_eval_ = step; }  // restart
   double seconds() const { return t_; }                  // collecting and growing
@@ -146,7 +139,6 @@ class Growth : protected Pointers {
   std::vector<char> growing_;               // select_near's scratch: 1 for a shrunk atom, per watched atom
   double slack_;                            // distance the near lists leave for motion (0: off)
   bool near_ok_;                            // near_ was taken (false until the first collect)
-  std::vector<double> hold_;                // x, y, z, r at the last neighbour build
   std::vector<char> grower_;                // gather_pairs' scratch: 1 for a local grower, per local and ghost atom
   std::vector<double> grower_reach_;        // select_near's scratch: per local grower, its near_reach_grower as j is still, grows
   std::vector<int> pwall_start_, pwall_;     // grower k's primitive walls within reach: pwall_[pwall_start_[k] ..]
@@ -163,8 +155,7 @@ class Growth : protected Pointers {
   double rot_energy_ = 0.0;
   double t_, t_collect_;
   bigint last_eval_;  // step of the last growth look (-1: none yet)
-  bool regular_lists_ = false;                     // this run's lists at the regular radii
-  std::string lists_note_;                         // why not (the pair model is not hooke/cg)
+  bool active_ = false;                            // this run: the pair's contact table is there
   std::vector<std::pair<int, double> > inflated_;  // atoms at their regular radius for a build, and their radius
   bool built_ = false;                             // inflated for a build, not yet restored
 };

@@ -264,12 +264,12 @@ class BadInput(unittest.TestCase):
         self.fails(base(cgfix="fix cg all mcg/factor") + "run 0\n", "'dp'", "required")
 
     def test_growth_keywords(self):
-        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_reneighbor 0") + "run 0\n",
-                   "growth_reneighbor", ">= 1", "'0'")
-        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_reneighbor") + "run 0\n",
-                   "growth_reneighbor", "number of steps")
-        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_lists current") + "run 0\n",
-                   "mcg/factor", "keyword 'growth_lists' expects 'regular' or 'skin'", "'current'")
+        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_steps 0") + "run 0\n",
+                   "growth_steps", ">= 1", "'0'")
+        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_steps") + "run 0\n",
+                   "growth_steps", "number of steps")
+        self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_spin current") + "run 0\n",
+                   "mcg/factor", "keyword 'growth_spin' expects 'keep' or 'omega'", "'current'")
         self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 1e-3x") + "run 0\n",
                    "mcg/factor", "keyword 'growth' needs an overlap threshold", "'1e-3x'")
         self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 growth 0.01 growth_every 2.5") + "run 0\n",

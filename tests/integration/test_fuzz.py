@@ -10,7 +10,7 @@ runs that scene alone and keeps its folder. MCG_FUZZ_SCENES sets the number of s
 What a scene draws (scene() below): 1 or 2 processors (processors 2 1 1, 1 2 1, 1 1 2 or
 automatic); contact law l2, l3, sds or sds-fric, mixing restitution or params; growth rule relax,
 threshold or free with threshold 0.001, 0.005 or 0.015 and at times growth_every, growth_steps,
-growth_rate, growth_lists skin with growth_reneighbor, growth_spin omega; gravity or none; each side periodic or closed
+growth_rate, growth_spin omega; gravity or none; each side periodic or closed
 by primitive walls, the floor primitive or a mesh; one primary diameter, or a second atom type
 with its own (0.7 or 1.5 dp); a factor ladder of 1 to 3 bed levels 2^(j/3) (j = 0..12, factors
 1..16, the cbrt(2) steps included) and 1 to 3 zones (blocks or cylinders, crossing the box's
@@ -44,6 +44,11 @@ What each scene asserts:
   f_cg[6] equal to the entities below it;
 - a restart keeps the entities, the represented particles, the shrunk ones, the refinement
   and coarsening counts and the growth work (f_cg[10]) exactly, and the mass;
+- energy: the kinetic energy (translation and rotation) at every 50th step at most the start's,
+  plus growth's work (f_cg[10]), plus what the level changes added (the audit, f_cg[11], [12],
+  [14], [15], [17]), plus the potential energy given up since, within 1 % of the largest such
+  budget (test_mcg.assert_energy_budget); break caught: energy put in that neither growth's work
+  nor the audit accounts for (the audit dropped, a child born overlapping a stranger);
 - every entity's mass is the regular mass rho pi/6 (l dp)^3 of its factor (relative 1e-9);
 - overlaps: each contact, sampled every 5 steps, below 0.2 of the smaller current diameter of
   the two; the largest pair overlap at every step below 0.2 of the largest regular diameter;
@@ -57,7 +62,7 @@ What each scene asserts:
   threshold rule, the paper's, re-inflates a grower to the threshold every step and so pushes
   its neighbours with kn x threshold x d over the whole growth distance (fix mcg/factor,
   Growth), which gives several m/s, under l3 and SDS with large factors tens of m/s (the kinetic
-  energy stays within the growth work f_cg[10]); the relax rule at growth_rate 0.1 some m/s;
+  energy stays within its budget, see above); the relax rule at growth_rate 0.1 some m/s;
   and from falls, and light entities driven by heavy ones. There the bound grows in proportion
   to the largest speed seen (0.2 x v_max / 2 m/s).
 """
@@ -76,7 +81,7 @@ import unittest
 from mcgtools.revision import git_revision, machine
 
 import mcg_harness as H
-from test_mcg import DP, KN, RHO, base, floor_stl, single
+from test_mcg import BUDGET, DP, KN, RHO, base, floor_stl, single
 
 DEFAULT_SEED = 20240
 DEFAULT_SCENES = 30
@@ -88,6 +93,7 @@ BED_MAX = 300                      # most entities at the start
 DT_FRACTION = 0.05                 # dt <= this x the shortest collision time of the ladder
 DASHPOT_MAX = 0.5                  # gamma dt / m_eff of every level pair (unstable at 2)
 SAMPLE = 5                         # per-contact overlaps every SAMPLE steps
+ENERGY_TOL = 0.01                  # kinetic energy above its budget / the largest budget (test_mcg)
 OVERLAP_MAX = 0.2                  # largest overlap / smaller diameter of the contact, up to
 V_SANE = 2.0                       # this largest entity speed [m/s]; beyond, the bound grows with it
 REL = 1e-12                        # round-off bound of mass and momentum
@@ -160,10 +166,10 @@ def scene(seed, k):
         p["growth"]["growth_steps"] = r.choice([2, 4, 10])
     if p["rule"] == "relax" and r.random() < 0.3:
         p["growth"]["growth_rate"] = r.choice([0.0001, 0.01, 0.1])
-    if r.random() < 0.3:  # the lists within the skin (the default: at the regular radii)
-        p["growth"]["growth_lists"] = "skin"
-        if r.random() < 0.5:
-            p["growth"]["growth_reneighbor"] = r.choice([1, 3, 50])
+    # two draws that once chose a neighbour-list scheme, kept so that every seed's scenes stay
+    # the scenes they were
+    if r.random() < 0.3 and r.random() < 0.5:
+        r.choice([1, 3, 50])
     if r.random() < 0.1:
         p["growth"]["growth_spin"] = "omega"
     p["gravity"] = r.random() < 0.5
@@ -468,7 +474,8 @@ variable st equal step
 variable n equal f_cg[1]
 variable rep equal f_cg[2]
 variable dmaxv equal c_dmax
-"""
+variable pot equal v_pe
+""" + "".join("variable bud%d equal %s\n" % (k, x) for k, x in enumerate(BUDGET.split()))
     # overlap with each wall, a fraction of the entity's current diameter
     wov = []
     for i, b in enumerate(bc):
@@ -483,7 +490,7 @@ variable dmaxv equal c_dmax
     s += "thermo 500\n"
     # fix print writes 15 digits (fix ave/time 6)
     track = ["mass", "n", "rep", "px", "py", "pz", "pabst", "kin", "etot", "vmax", "fmin", "fmax",
-             "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"]
+             "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"] + ["bud%d" % k for k in range(len(BUDGET.split()))]
     mode = "append" if part else "file"
     s += 'fix trk all print 50 "${st} %s" %s track.txt screen no\n' % (" ".join("${%s}" % v for v in track), mode)
     s += 'fix ovl all print 1 "${st} ${dmaxv} ${vmax}%s" %s overlap.txt screen no\n' % (
@@ -494,7 +501,9 @@ variable dmaxv equal c_dmax
 
 
 # the counters a restart keeps: entities, represented, shrunk, refinements, coarsenings, growth work
-COUNTERS = 'print "MCG {tag} $(count(all)) $(f_cg[2]) $(f_cg[6]) $(f_cg[7]) $(f_cg[8]) $(f_cg[10]) $(mass(all))"\n'
+# and the level-change audit (f_cg[11] to f_cg[17])
+COUNTERS = 'print "MCG {tag} $(count(all)) $(f_cg[2]) $(f_cg[6]) $(f_cg[7]) $(f_cg[8]) $(f_cg[10]) $(mass(all)) ' \
+           '$(f_cg[11]) $(f_cg[12]) $(f_cg[13]) $(f_cg[14]) $(f_cg[15]) $(f_cg[16]) $(f_cg[17])"\n'
 
 
 def templates(p):
@@ -534,6 +543,7 @@ def script(p):
         s += zones
     s += tracking(p, 0)
     s += 'run 0 post no\nprint "MCG before $(count(all)) $(mass(all)) $(f_cg[2]) $(v_px) $(v_py) $(v_pz) $(c_pabs)"\n'
+    s += 'print "MCG e0 $(v_etot) $(v_pe) %s"\n' % " ".join("$(%s)" % x for x in BUDGET.split()[:-1])
     scripts = []
     active = {n: [z["target_j"], z["every"]] for n, z in enumerate(p["zones"])}
     for k, (steps, change) in enumerate(p["parts"]):
@@ -696,9 +706,22 @@ def check(p, out, wd):
             q, where = q2, where2
         # a restart keeps the state and the statistics
         mid, resumed = H.marked(out, "mid"), H.marked(out, "resumed")
-        if mid[:6] != resumed[:6] or abs(mid[6] - resumed[6]) > REL * mid[6]:
+        if mid[:6] != resumed[:6] or abs(mid[6] - resumed[6]) > REL * mid[6] or mid[7:] != resumed[7:]:
             fail.append("the restart changed the counters (entities, represented, shrunk, refinements, "
-                        "coarsenings, growth work, mass): %s -> %s" % (mid, resumed))
+                        "coarsenings, growth work, mass, audit): %s -> %s" % (mid, resumed))
+    # energy: the kinetic energy (translation and rotation) at every sample at most the start's
+    # plus growth's work, what the level changes added and the potential energy given up since
+    # (test_mcg.assert_energy_budget, here with the counters taken from the start)
+    e = H.marked(out, "e0")
+    e0, pe0, base0 = e[0], e[1], e[2:]
+    worst, top, at = -1e300, e0, None
+    for row in tr:
+        budget = e0 + sum(x - x0 for x, x0 in zip(row[-7:-1], base0)) + ((pe0 - row[-1]) if p["gravity"] else 0.0)
+        top = max(top, budget)
+        if row[9] - budget > worst:
+            worst, at = row[9] - budget, row[0]
+    if tr and not worst <= ENERGY_TOL * top:
+        fail.append("kinetic energy %.4g J above its budget at step %d (budget up to %.4g J)" % (worst, at, top))
     # the peak overlap of a linear contact grows with the approach speed: up to V_SANE the bound
     # is OVERLAP_MAX, beyond it grows in proportion (the threshold rule's piston, see the top)
     vmax = max([row[2] for row in ov] + [row[10] for row in tr] + [0.0])
@@ -725,7 +748,7 @@ def check(p, out, wd):
     if "exceeds" in out:
         fail.append("time step warning: " + [l for l in out.splitlines() if "exceeds" in l][0].strip())
     stats = dict(n0=n0, n1=n1, nref=nref, ncoa=ncoa, shrunk=shrunk, levels=len(present), dmass=dmass, dmom=dmom,
-                 vmax=vmax,
+                 vmax=vmax, energy=(worst / top) if tr and top > 0 else None,
                  overlap=q, wall_overlap=wmax)
     return fail, stats
 

@@ -36,16 +36,15 @@ run 3000
 """ + STATE.format(tag="after")
 
 
-def empty_space(rule, threshold, law="l2", skin=0.0003, growth_steps=1, lists="regular"):
+def empty_space(rule, threshold, law="l2", skin=0.0003, growth_steps=1):
     return base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", law=law, growth=threshold, gravity=False,
-                floor=False, rule=rule, skin=skin, growth_steps=growth_steps, extra="growth_lists %s" % lists)
+                floor=False, rule=rule, skin=skin, growth_steps=growth_steps)
 
 
-# the two ways of building the lists while something grows: at the growers' regular radii
-# (the default; a grower in free space then reaches its size at its first look, here slowed
-# to r_reg / 200 a step, a twentieth of its size a look, so that the growth can be watched),
-# and within the skin (a grower grows at most half the skin between two builds)
-LISTS = (dict(lists="regular", growth_steps=200), dict(lists="skin"))
+# two paces of growth: a grower in free space reaches its size at its first look (the lists
+# are built at the regular radii, nothing limits it), and slowed to r_reg / 200 a step, a
+# twentieth of its size a look, so that the growth can be watched
+PACES = (dict(growth_steps=200), dict(growth_steps=1))
 
 
 class IsolatedRefinement(unittest.TestCase):
@@ -53,12 +52,12 @@ class IsolatedRefinement(unittest.TestCase):
     through their whole growth, for every ladder step and threshold."""
 
     def check(self, rule, threshold, l_parent, k_children, orient="axes"):
-        for lists in ("regular", "skin"):
-            with self.subTest(lists=lists):
-                self.check_lists(rule, threshold, l_parent, k_children, orient, lists)
+        for kw in PACES:
+            with self.subTest(**kw):
+                self.check_pace(rule, threshold, l_parent, k_children, orient, kw)
 
-    def check_lists(self, rule, threshold, l_parent, k_children, orient, lists):
-        s = empty_space(rule, threshold, lists=lists) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
+    def check_pace(self, rule, threshold, l_parent, k_children, orient, kw):
+        s = empty_space(rule, threshold, **kw) + single(1, 0.01, 0.01, 0.01, l_parent * DP)
         s += "run 1\n" + STATE.format(tag="before") + TRACK + """
 region zone block INF INF INF INF INF INF units box
 fix ref all mcg/refine region zone target 1 every 10 orient %s
@@ -123,7 +122,8 @@ class SpinThroughGrowth(unittest.TestCase):
     """The spin rules of the paper at the regular size, I omega constant while growing."""
 
     def test_refined_spinning_grain(self):
-        for kw in LISTS:
+        # growth watched: over 20 looks, and over 2
+        for kw in (dict(growth_steps=200), dict(growth_steps=20)):
             with self.subTest(**kw):
                 self.refined_spinning_grain(kw)
 
@@ -174,9 +174,8 @@ class SpinThroughGrowth(unittest.TestCase):
         self.assertAlmostEqual(lz[-1] / lz_parent, 0.5, delta=5e-6)
 
     def test_merged_spinning_pair(self):
-        # lists within a small skin: the growth from r to cbrt(2) r takes several neighbour
-        # builds
-        for kw in (dict(lists="regular", growth_steps=200), dict(lists="skin", skin=0.0001)):
+        # growth watched, and so within a small skin (a build every few steps)
+        for kw in (dict(growth_steps=200), dict(growth_steps=200, skin=0.0001)):
             with self.subTest(**kw):
                 self.merged_spinning_pair(kw)
 
@@ -254,26 +253,24 @@ class GrowthRate(unittest.TestCase):
                 self.assertAlmostEqual(slope / expected, 1.0, delta=0.03)
 
 
-class GrowthPastSkin(unittest.TestCase):
-    """Lists within the skin (growth_lists skin): a grower's pair list holds while its growth
-    plus its displacement since the last build stays within half the skin. A look caps its growth there, but the grower moves on until its
-    next look: after every move fix mcg/factor checks each grower and has the lists built where
-    one has gone past. The scene makes that window wide: a pair bundled into a grain of factor
-    cbrt(2), born shrunk, that grows by half the skin at each look and looks only at the builds
-    (growth_every 1000), flying at V toward a grain of factor 1 flying at V toward it, which is
-    outside the grower's list at the builds. Without the check (the code before it), the
-    grower kept its radius past the budget for as long as both moved toward each other; at
-    initial gaps of 0.03 and 0.04 mm the two then overlapped unseen, to 18 and 10 um (8 and
-    4 x the collision's peak), and flew apart with 35 and 10 x the kinetic energy they came
-    with, for both rules and at two ranks."""
+class GrowthNeverOutgrowsItsLists(unittest.TestCase):
+    """A grower's lists are built at its regular radius, so it never grows into a neighbour
+    it does not see. The scene: a pair bundled into a grain of factor cbrt(2), born shrunk,
+    that looks only at the builds (growth_every 1000), flying at V toward a grain of factor 1
+    flying at V toward it, whose surface starts `gap` from the grain's full-size surface. At
+    the negative gaps that grain lies within the grower's full size but beyond its shrunk
+    size plus the skin. Break caught: lists built at the current radii (Growth::inflate
+    leaving the radii as they are) let the grower grow into it unseen at -0.08 and -0.1 mm,
+    to 3.1 and 7.5 x the bound below, and the two part with 17 and 95 x the energy they came
+    with."""
 
     V, SKIN, THR = 0.05, 5e-5, 0.001
 
-    def scene(self, rule, gap, y0=0.01, procs=None, lists="skin"):
+    def scene(self, rule, gap, y0=0.01, procs=None):
         xm = 0.5 * (0.0095 + 0.0105 + 1e-5)  # the merged grain's centre
         rf = 0.5 * DP * 2 ** (1 / 3.0)         # and its regular radius
         s = base(lx=0.02, ly=0.02, lz=0.02, boundary="f f f", growth=self.THR, gravity=False, floor=False, rule=rule,
-                 skin=self.SKIN, extra="growth_every 1000 growth_reneighbor 1000 growth_lists %s" % lists)
+                 skin=self.SKIN, extra="growth_every 1000")
         if procs:
             s = s.replace("region        domain", "processors %s\nregion        domain" % procs, 1)
         s += single(1, 0.0095, y0, 0.01, DP, vy=self.V) + single(2, 0.0105 + 1e-5, y0, 0.01, DP, vy=self.V)
@@ -297,11 +294,8 @@ run 1500
     def check(self, rule, gap, **kw):
         wd, out = H.run(self.scene(rule, gap, **kw), nprocs=2 if kw.get("procs") else 1)
         tr = [r for r in H.read_table(os.path.join(wd, "track.txt")) if r[0] >= 10]  # from the bundling on
-        regular = kw.get("lists") == "regular"
-        # born shrunk at step 10: lists at the regular radii let it reach its size at its first
-        # look (that step), within the skin it takes several builds
-        self.assertEqual(tr[0][3], 0 if regular else 1)
-        self.assertEqual(tr[1][3], 0 if regular else 1)
+        # born shrunk at step 10, it reaches its size at its first look (that step)
+        self.assertEqual(tr[0][3], 0)
         k = next(k for k, r in enumerate(tr) if r[1] > 0.0)  # first step in contact
         # the collision's peak overlap: a linear spring-dashpot at the softest stiffness a
         # contact of these factors has (kn at l = 1), plus the growth cap of the grower
@@ -313,33 +307,16 @@ run 1500
         e_in, e_out = tr[k - 1][2], tr[-1][2]
         self.assertLess(tr[-1][1], 0.0, "the collision did not end in the run")
         self.assertLessEqual(e_out, e_in + tr[-1][4] + 1e-9 * e_in)
-        if regular:
-            self.assertIn("neighbour lists built at the growers' regular radii", out)
-            return peak / bound
-        # and the check found the grower past its skin (the log's growth line of the second run)
-        moved = [line for line in out.splitlines() if "moved past their skin" in line]
-        n_moved = int(moved[-1].split("(")[-1].split()[0])  # the line of the second run
-        self.assertGreaterEqual(n_moved, 1, "no grower was found past its skin")
-        return peak / bound
 
     def test_no_contact_missed(self):
-        gaps = [0.01e-3 * k for k in range(1, 11)]
         for rule in ("relax", "free"):
-            for gap in gaps:
+            for gap in (0.01e-3, 0.04e-3, -0.08e-3, -0.1e-3):
                 with self.subTest(rule=rule, gap=gap):
                     self.check(rule, gap)
 
-    def test_lists_at_regular_radii(self):
-        # the same flights with the lists built at the regular radii: nothing to check, nothing
-        # missed
-        for gap in (0.01e-3, 0.03e-3, 0.04e-3, 0.07e-3):
-            with self.subTest(gap=gap):
-                self.check("relax", gap, lists="regular")
-        self.check("relax", 0.03e-3, y0=0.0094, procs="1 2 1", lists="regular")
-
     def test_two_ranks(self):
-        # the cut between the ranks between the grain and its neighbour: the check is collective
-        for gap in (0.03e-3, 0.04e-3):
+        # the cut between the ranks between the grain and its neighbour
+        for gap in (0.03e-3, -0.1e-3):
             with self.subTest(gap=gap):
                 self.check("relax", gap, y0=0.0094, procs="1 2 1")
 
