@@ -161,9 +161,9 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
     next_reneighbor = -1;
   }
 
-  // thermo: f_ID[1..10]; f_ID[level][1..3]
+  // thermo: f_ID[1..20]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 17;
+  size_vector = 20;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;

@@ -95,8 +95,9 @@ void FixMcgFactor::audit_line(const char *what, const mcg::Change &c, char *buf,
   const double L[3] = {c.angular(0), c.angular(1), c.angular(2)};
   snprintf(buf, n, "mcg/factor %s: %ld %s so far changed mass by %.3g kg, momentum by %.3g kg m/s, angular momentum "
            "by %.4g kg m^2/s (spin %.4g, orbital %.4g about each event's centre of mass), kinetic energy by %.4g J "
-           "translational and %.4g J rotational",
-           id, c.events, what, c.mass, norm(c.momentum), norm(L), norm(c.spin), norm(c.orbital), c.ke_trans, c.ke_rot);
+           "translational and %.4g J rotational, sum m x by %.4g kg m",
+           id, c.events, what, c.mass, norm(c.momentum), norm(L), norm(c.spin), norm(c.orbital), c.ke_trans, c.ke_rot,
+           norm(c.moment));
 }
 
 /* ----------------------------------------------------------------------
@@ -109,7 +110,9 @@ void FixMcgFactor::audit_line(const char *what, const mcg::Change &c, char *buf,
            11-13 translational and rotational kinetic energy [J] and the norm of the angular
            momentum (spin + orbital about each event's centre of mass) [kg m^2/s] that the
            refinements so far added, 14-16 the same for the coarsenings, 17 the change of the
-           growers' rotational kinetic energy their growth made so far [J]
+           growers' rotational kinetic energy their growth made so far [J], 18-20 the change
+           of the first moment of mass sum m x (x, y, z) that the level changes so far made
+           [kg m] (a coarsening's grain at one partner's place moves the centre of mass)
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -174,6 +177,7 @@ double FixMcgFactor::compute_vector(int n)
     case 10: case 13: return audit_all_[n == 10 ? 0 : 1].ke_trans;
     case 11: case 14: return audit_all_[n == 11 ? 0 : 1].ke_rot;
     case 16: return growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0;
+    case 17: case 18: case 19: return audit_all_[0].moment[n - 17] + audit_all_[1].moment[n - 17];
     case 12: case 15: {
       const mcg::Change &c = audit_all_[n == 12 ? 0 : 1];
       return std::sqrt(c.angular(0) * c.angular(0) + c.angular(1) * c.angular(1) + c.angular(2) * c.angular(2));

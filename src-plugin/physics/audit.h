@@ -6,7 +6,9 @@
  * each a solid sphere (I = 2/5 m r^2) with mass, position, velocity, spin and contact radius.
  * The changes are taken about the event's centre of mass `c` (the parent's place; the
  * partners' mass-weighted centre): angular momentum = spin (I omega) + orbital
- * (m (x - c) x v). An Audit sums the events' changes, kept apart by kind.
+ * (m (x - c) x v). The change of the first moment of mass, sum m x, is kept too: a merged
+ * grain placed at one partner's place moves the centre of mass (and so the potential energy
+ * in gravity, g . sum m x). An Audit sums the events' changes, kept apart by kind.
  */
 #ifndef MCG_AUDIT_H
 #define MCG_AUDIT_H
@@ -20,6 +22,7 @@ struct Change {
   double orbital[3] = {0.0, 0.0, 0.0};  // change of sum m (x - c) x v
   double ke_trans = 0.0;                // change of sum m v^2 / 2
   double ke_rot = 0.0;                  // change of sum I omega^2 / 2
+  double moment[3] = {0.0, 0.0, 0.0};   // change of sum m x
   long events = 0;
 
   double angular(int d) const { return spin[d] + orbital[d]; }
@@ -36,6 +39,7 @@ struct Change {
       momentum[d] += sign * m * v[d];
       spin[d] += sign * I * w[d];
       orbital[d] += sign * m * rxv[d];
+      moment[d] += sign * m * rel[d];  // sum m (x - c): the same change as sum m x, mass kept
     }
     ke_trans += sign * 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     ke_rot += sign * 0.5 * I * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -48,6 +52,7 @@ struct Change {
       momentum[d] += o.momentum[d];
       spin[d] += o.spin[d];
       orbital[d] += o.orbital[d];
+      moment[d] += o.moment[d];
     }
     ke_trans += o.ke_trans;
     ke_rot += o.ke_rot;
@@ -55,7 +60,7 @@ struct Change {
   }
 
   /* flat form for a reduction over ranks (COUNT numbers) */
-  static const int COUNT = 13;
+  static const int COUNT = 16;
   void pack(double *b) const
   {
     b[0] = mass;
@@ -67,6 +72,7 @@ struct Change {
     b[10] = ke_trans;
     b[11] = ke_rot;
     b[12] = (double)events;
+    for (int d = 0; d < 3; ++d) b[13 + d] = moment[d];
   }
   void unpack(const double *b)
   {
@@ -79,6 +85,7 @@ struct Change {
     ke_trans = b[10];
     ke_rot = b[11];
     events = (long)(b[12] + 0.5);
+    for (int d = 0; d < 3; ++d) moment[d] = b[13 + d];
   }
 };
 

@@ -27,14 +27,43 @@ def conical(*var, timeout=900):
     return run_example("conical_hopper", var, timeout)
 
 
+def rate_band():
+    """(mean, standard deviation, seeds) of the committed seeds' rates (rect_rate_band.csv,
+    made by rate_band.py)"""
+    rates = []
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "rect_rate_band.csv")) as f:
+        for line in f:
+            if line.startswith("#") or line.startswith("seed"):
+                continue
+            rates.append(float(line.split(",")[1]))
+    m = sum(rates) / len(rates)
+    sd = math.sqrt(sum((r - m) ** 2 for r in rates) / (len(rates) - 1))
+    return m, sd, len(rates)
+
+
 class RectangularHopper(unittest.TestCase):
+    # the rate may leave the seeds' mean by this many of their standard deviations
+    BAND_SD = 4.0
+
     def test_mcg_small_discharges_and_refines(self):
-        out, text = hopper("mode", "mcg", "tend", "0.06")
+        """The main example (MCG 4/2/1, small, defaults) for 0.06 s of discharge: it refines,
+        loses nothing, and discharges at the rate its seeds give (rate_band.py: the steady
+        rate over 0.02-0.06 s of six fillings; this run is the first). Break caught: a change
+        of the contact model, the transitions or the zones that moves the rate by more than
+        the band (4 standard deviations of the seeds, printed below)."""
+        from rate_band import TEND, rate_of
+        out, text = hopper("mode", "mcg", "tend", str(TEND))
         self.assertNotIn("ERROR", text)
         rows = H.read_table(os.path.join(out, "discharge.txt"))
         self.assertGreater(rows[-1][1], 1e-4, "nothing discharged")
         self.assertGreater(rows[-1][3], 10, "nothing refined near the orifice")
         self.assertNotIn("entities lost", text)
+        r, _, _ = rate_of(out)
+        m, sd, n = rate_band()
+        print("rate %.5f kg/s; the %d seeds %.5f +- %.5f (sd), band +-%.1f %%" % (
+            r, n, m, sd, 100 * self.BAND_SD * sd / m))
+        self.assertLess(abs(r - m), self.BAND_SD * sd,
+                        "discharge rate %.5f kg/s outside the seeds' band %.5f +- %g x %.5f" % (r, m, self.BAND_SD, sd))
 
     def test_parameter_check(self):
         for var, msg in [(("mode", "foo"), "mode.foo.in"),

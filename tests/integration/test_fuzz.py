@@ -46,7 +46,8 @@ What each scene asserts:
   and coarsening counts and the growth work (f_cg[10]) exactly, and the mass;
 - energy: the kinetic energy (translation and rotation) at every 50th step at most the start's,
   plus growth's work (f_cg[10]), plus what the level changes added (the audit, f_cg[11], [12],
-  [14], [15], [17]), plus the potential energy given up since, within 1 % of the largest such
+  [14], [15], [17], and g f_cg[20], the potential energy of a coarsening's placement at one
+  partner's place), plus the potential energy given up since, within 1 % of the largest such
   budget (test_mcg.assert_energy_budget); break caught: energy put in that neither growth's work
   nor the audit accounts for (the audit dropped, a child born overlapping a stranger);
 - every entity's mass is the regular mass rho pi/6 (l dp)^3 of its factor (relative 1e-9);
@@ -81,7 +82,7 @@ import unittest
 from mcgtools.revision import git_revision, machine
 
 import mcg_harness as H
-from test_mcg import BUDGET, DP, KN, RHO, base, floor_stl, single
+from test_mcg import BUDGET, DP, G, KN, RHO, base, floor_stl, single
 
 DEFAULT_SEED = 20240
 DEFAULT_SCENES = 30
@@ -716,7 +717,9 @@ def check(p, out, wd):
     e0, pe0, base0 = e[0], e[1], e[2:]
     worst, top, at = -1e300, e0, None
     for row in tr:
-        budget = e0 + sum(x - x0 for x, x0 in zip(row[-7:-1], base0)) + ((pe0 - row[-1]) if p["gravity"] else 0.0)
+        c = row[-8:]
+        budget = e0 + sum(x - x0 for x, x0 in zip(c[:6], base0[:6])) + (
+            (G * (c[6] - base0[6]) + pe0 - c[7]) if p["gravity"] else 0.0)
         top = max(top, budget)
         if row[9] - budget > worst:
             worst, at = row[9] - budget, row[0]

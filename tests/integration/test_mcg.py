@@ -97,20 +97,22 @@ def work_bound(n_children, d_child, threshold, z=12, start=2 - math.sqrt(3)):
 # what may feed the kinetic energy, sampled with it (columns appended to a track): the work
 # growth did on contacts, what the refinements and coarsenings added (the audit, translation
 # and rotation), what growth did to the growers' spin, and the potential energy (gravity)
-BUDGET = "f_cg[10] f_cg[11] f_cg[12] f_cg[14] f_cg[15] f_cg[17] v_pe"
+BUDGET = "f_cg[10] f_cg[11] f_cg[12] f_cg[14] f_cg[15] f_cg[17] f_cg[20] v_pe"
+G = 9.81  # base(): gravity along -z
 
 
 def assert_energy_budget(tc, rows, ke_col, e0, pe0, gravity=True):
     """Energy can only be dissipated: at every sample the kinetic energy is at most the initial
-    e0, plus growth's work, plus what the level changes added, plus the potential energy given
-    up since (the last 7 columns of each row, BUDGET). Up to 1 % of the largest budget: the
+    e0, plus growth's work, plus what the level changes added (kinetic energy, and the
+    potential energy g sum m z their placements added), plus the potential energy given up
+    since (the last 8 columns of each row, BUDGET). Up to 1 % of the largest budget: the
     velocity-Verlet energy error at contacts (measured: 5e-10 J of budgets above 1e-5 J). Break
     caught: an injection of energy that neither the audit nor growth's work accounts for (a
     child born overlapping a neighbour it did not inherit, a spin added without the audit)."""
     worst, top = -1e300, 0.0
     for r in rows:
-        w, kr1, kr2, kc1, kc2, grot, pe = r[-7:]
-        budget = e0 + w + kr1 + kr2 + kc1 + kc2 + grot + ((pe0 - pe) if gravity else 0.0)
+        w, kr1, kr2, kc1, kc2, grot, mz, pe = r[-8:]
+        budget = e0 + w + kr1 + kr2 + kc1 + kc2 + grot + ((G * mz + pe0 - pe) if gravity else 0.0)
         top = max(top, budget)
         worst = max(worst, r[ke_col] - budget)
     tc.assertLess(worst, 0.01 * top, "kinetic energy above its budget by %g J (budget up to %g J)" % (worst, top))

@@ -33,6 +33,29 @@ TEST(Audit, InelasticMergeAtCentreOfMass)
   EXPECT_NEAR(e.orbital[2], -mu * (r[0] * vrel[1] - r[1] * vrel[0]), 1e-14);
   EXPECT_NEAR(e.orbital[0], 0.0, 1e-15);
   EXPECT_NEAR(e.ke_rot, 0.0, 0.0);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(e.moment[d], 0.0, 1e-15);  // the centre of mass stays
+}
+
+// the same pair merged at a's place (a coarsening's placement): the centre of mass moves by
+// mb (xa - xb) / m, so sum m x changes by mb (xa - xb); momentum is kept as before
+TEST(Audit, MergeAtOnePartnersPlaceMovesTheCentreOfMass)
+{
+  const double ma = 2.0, mb = 3.0, m = ma + mb;
+  const double xa[3] = {0.0, 0.5, -1.0}, xb[3] = {1.0, 0.0, 2.0};
+  const double va[3] = {0.5, 1.0, 0.0}, vb[3] = {-0.5, -2.0, 0.0}, zero[3] = {0.0, 0.0, 0.0};
+  double c[3], v[3];
+  for (int d = 0; d < 3; ++d) {
+    c[d] = (ma * xa[d] + mb * xb[d]) / m;
+    v[d] = (ma * va[d] + mb * vb[d]) / m;
+  }
+  mcg::Change e;
+  e.add(-1.0, ma, xa, va, zero, 0.1, c);
+  e.add(-1.0, mb, xb, vb, zero, 0.1, c);
+  e.add(1.0, m, xa, v, zero, 0.2, c);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(e.moment[d], mb * (xa[d] - xb[d]), 1e-14);
+    EXPECT_NEAR(e.momentum[d], 0.0, 1e-15);
+  }
 }
 
 // a sphere split into two halves that keep its velocity and spin rate, at +-a along x: no
@@ -53,6 +76,7 @@ TEST(Audit, SplitKeepsMomentum)
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(e.orbital[d], 0.0, 1e-15);
   EXPECT_NEAR(e.spin[2], 0.4 * m * (rc * rc - R * R) * 5.0, 1e-14);
   EXPECT_NEAR(e.ke_rot, 0.5 * 0.4 * m * (rc * rc - R * R) * 25.0, 1e-13);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(e.moment[d], 0.0, 1e-15);
 }
 
 TEST(Audit, PackRoundTrip)
@@ -66,7 +90,10 @@ TEST(Audit, PackRoundTrip)
   f.unpack(b);
   EXPECT_EQ(f.events, 3);
   EXPECT_EQ(f.ke_rot, e.ke_rot);
-  for (int d = 0; d < 3; ++d) EXPECT_EQ(f.orbital[d], e.orbital[d]);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_EQ(f.orbital[d], e.orbital[d]);
+    EXPECT_EQ(f.moment[d], e.moment[d]);
+  }
 }
 
 }  // namespace

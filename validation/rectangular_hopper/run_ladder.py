@@ -46,6 +46,12 @@ def mcg(name, z1, z2, main, thr="0.001", label=None, paper=None, seeds=None, **v
 
 VARIANTS = [
     L.Variant("nocg", "no CG", dict(mode="nocg"), 1.0, 1.0, paper_delta=0.0, seeds=SEEDS),
+    # the rolling-resistance model of the reference (the paper's source may not use CDT): the
+    # elastic-plastic spring-dashpot torque (EPSD2) and none, first seed
+    L.Variant("nocg_epsd2", "no CG, rolling EPSD2", dict(mode="nocg", rolling="epsd2"), 1.0, 1.0, main=False,
+              seeds=SEEDS[:1]),
+    L.Variant("nocg_norolling", "no CG, no rolling resistance", dict(mode="nocg", rolling="off"), 1.0, 1.0,
+              main=False, seeds=SEEDS[:1]),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2"), 2.0, 2.0, paper_delta=-0.259),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4"), 4.0, 4.0, paper_delta=-0.594),
     # the relax growth rule (rate 0.1 % of the diameter per collision time) with the
