@@ -631,9 +631,17 @@ class RestartDischarge(unittest.TestCase):
             with self.subTest(np=np_):
                 self.check(np_)
 
-    def check(self, np_):
+    def test_restart_at_a_zone_pass_on_three_ranks(self):
+        # hard case 11: the restart at step 11000, a step of the zone's passes (every 50), on 3
+        # ranks: the children that pass made are growing at the restart, and the continued run
+        # equals the uninterrupted one. Break caught: a restart that forgets the step of the
+        # last growth look (growth work off by 6e-4 after 3000 steps). A pass repeated at the
+        # continued run's setup would not be: it finds what the pass before the restart did.
+        self.check(3, before=10999)
+
+    def check(self, np_, before=9000):
         s = self.scene() + fill(0.002, 0.25, 0.004, 0.029) + "run 1\n" + self.fixes()
-        s += "run 9000\n" + self.ALL.format(tag="mid") + "write_restart mid.restart\n"
+        s += "run %d\n" % before + self.ALL.format(tag="mid") + "write_restart mid.restart\n"
         s += "run 3000\n" + self.ALL.format(tag="end")
         wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)}, nprocs=np_)
         mid, end = H.marked(out, "mid"), H.marked(out, "end")
