@@ -525,6 +525,55 @@ run 10000
         assert_energy_budget(self, wb, 6, e0, pe0)
 
 
+class RatioSixteen(unittest.TestCase):
+    """Hard case 12: a grain of factor 16 (16 mm) on the floor, buried in a dense bed of
+    factor-1 grains poured onto it (ratio 16 in every contact around it), then refined in
+    place to factor 2 by a zone round it (16 -> 8 -> 4 -> 2, a pass every 100 steps, each
+    generation refined while it still grows), with the l2 law and the relax rule at the cap
+    1.5 %. Asserted: the time step passes the check for every level pair, the overlaps stay
+    those of the pour and the cap, and the kinetic energy within its budget at every sample.
+    Break caught: children born at their regular size instead of shrunk (the run stops: the
+    overlapping children burst out through the floor). Not caught (tried): the mixed pairs'
+    damping at -0.2 or 100 x its value (the pour's dissipation hides it; the unit tests of
+    cg_scaling.h check those coefficients)."""
+
+    def test_buried_sixteen_refined(self):
+        s = base(lx=0.02, ly=0.02, lz=0.04, boundary="p p f") + single(1, 0.01, 0.01, 0.008, 16 * DP)
+        # the fill region leaves out the big grain (and 0.5 mm round it)
+        s += fill(0.001, 0.25, 0.001, 0.035, lx=0.02, ly=0.02).replace(
+            "region fillr block 0 0.02 0 0.02 0.001 0.035 units box\n",
+            "region fbox block 0 0.02 0 0.02 0.001 0.035 units box\n"
+            "region fhole sphere 0.01 0.01 0.008 0.009 side out units box\nregion fillr intersect 2 fbox fhole\n")
+        s += "run 1\nrun 0 post no\nprint \"MCG e0 $(v_etot) $(v_pe)\"\n"
+        s += "fix track all ave/time 50 1 50 v_etot c_dmax f_cg[6] {budget} file track.txt\n".format(budget=BUDGET)
+        s += "run 30000\n" + LEVELS.format(tag="settled") + """
+region core sphere 0.01 0.01 0.008 0.0085 units box
+fix ref all mcg/refine region core target 2 every 100
+run 15000
+""" + STATE.format(tag="after") + LEVELS.format(tag="lev")
+        wd, out = H.run(s)
+        self.assertNotIn("exceeds", out)
+        self.assertEqual(levels_of(out, "settled").get(16.0), 1.0, "the factor-16 grain is not there")
+        lev = levels_of(out, "lev")
+        self.assertEqual(lev.get(2.0), 512.0, "the grain of factor 16 was not refined to 512 of factor 2: %s" % lev)
+        self.assertNotIn(16.0, lev)
+        tr = series(os.path.join(wd, "track.txt"))
+        e0, pe0 = H.marked(out, "e0")
+        settle = [r for r in tr if r[0] <= 30001]
+        after = [r for r in tr if r[0] > 30001]
+        # the pour: 1 mm grains falling up to 19 mm hit at up to 0.6 m/s, a linear contact's
+        # peak overlap there u sqrt(m_eff / kn) ~ 1.6 % of d
+        # settled: the kinetic energy of the last 5 samples of the settle against the potential
+        # energy the pour gave up
+        ke_rest = max(r[1] for r in settle[-5:]) / (pe0 - settle[-1][-1])  # 8.5e-4 measured
+        print("peak overlap / d: settling %.4f, refining %.4f; still growing at the end %d; settled KE / PE "
+              "released %.3g" % (max(r[2] for r in settle) / DP, max(r[2] for r in after) / DP, after[-1][3], ke_rest))
+        self.assertLess(max(r[2] for r in settle) / DP, 0.025)
+        # refining: the cap 1.5 % plus the bed's weight
+        self.assertLess(max(r[2] for r in after) / DP, 0.015 + 0.01)
+        assert_energy_budget(self, tr, 1, e0, pe0)
+
+
 class FastAndTimestep(unittest.TestCase):
     def test_fast_grains_enter_refinement_zone(self):
         # hard case 10: grains of factor 2 at 5 m/s fly into a refinement zone and hit a wall;
