@@ -402,147 +402,181 @@ void Growth::collect_wall_neighbours()
   }
 }
 
-/* each shrunk entity grows as far as the rule and the overlap cap allow */
-bool Growth::step()
+/* the look's schedule: the relax and free rules need not look every step (a grower moves its
+   neighbours by at most rate_step per step), so they look every s_.every steps and at the step
+   of each neighbour build (which follows every refinement or bundling), each time by the steps
+   since the last look (at most s_.every: a build brings the look forward, it adds no growth);
+   the paper's rule re-inflates every step. Returns those steps, 0 where this is no look step. */
+int Growth::steps_to_look()
 {
-  if (ngrow_global_ == 0) return false;
-  // the relax and free rules need not look every step: a grower moves its neighbours by at
-  // most rate_step per step, so it is evaluated every s_.every steps and at the step of each
-  // neighbour build (which follows every refinement or bundling), each time by the steps since
-  // the last look (at most s_.every: a build brings the look forward, it adds no growth);
-  // the paper's rule re-inflates every step
   const bool rated = s_.rule != mcg::GrowthRule::Threshold;
   const int every = rated ? s_.every : 1;
-  if (every > 1 && neighbor->ago % every != 0) return false;
+  if (every > 1 && neighbor->ago % every != 0) return 0;
   const bigint now = update->ntimestep;
   const int since = last_eval_ < 0 ? every : (int)std::min<bigint>(std::max<bigint>(now - last_eval_, 1), every);
   last_eval_ = now;
-  const double t0 = MPI_Wtime();
+  return since;
+}
+
+/* what a look reads, brought up to date: the growers' walls, near lists and pair-table keys */
+void Growth::prepare_look()
+{
   if (walls_dirty_) collect_wall_neighbours();
   if (!grow_.empty() && !near_valid()) select_near();
-  double **const x = atom->x;
-  double **const omega = atom->omega;
-  double *const radius = atom->radius;
-  const bool relax = s_.rule == mcg::GrowthRule::Relax;
   ContactTable *const table = factor_->pair_table();
   if (table) {
     table->refresh();
     if (table->version() != kversion_) contact_keys();
   }
+}
+
+/* grower k's near neighbours within its look's reach, into cand_[0 .. returned count), in list
+   order (cand[].d: the distance). A neighbour that i cannot touch even at its regular radius (a
+   growing one: sharing the gap) changes nothing: the larger of the two reaches is tested first,
+   without j's regular radius, and without a branch (the test goes either way about half the
+   time); then, again without a branch, j's own reach (it depends on whether j grows: either
+   way in a bed). */
+int Growth::within_reach(size_t k, int i, double r, double r_reg)
+{
+  const double *const xs = atom->x[0];  // contiguous: xs + 3 j is x[j] without the row pointer
+  const double *const radius = atom->radius;
+  const int *const nb = near_.data() + near_start_[k];
+  const int nnb = near_start_[k + 1] - near_start_[k];
+  const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
+  Cand *const cand = cand_.data();
+  int nc = 0;
+  for (int q = 0; q < nnb; ++q) {
+    const int j = nb[q];
+    const double *const xj = xs + 3 * j;
+    const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double reach_any = mcg::look_reach(r, r_reg, radius[j], true);
+    cand[nc].j = j;
+    cand[nc].d = d2;
+    nc += d2 < reach_any * reach_any;
+  }
+  int nr = 0;
+  for (int c = 0; c < nc; ++c) {
+    const int j = cand[c].j;
+    const double d2 = cand[c].d;
+    const double rj = radius[j];
+    const bool growing_j = rj < rreg_[j] * SHRUNK;
+    const double reach = mcg::look_reach(r, r_reg, rj, growing_j);
+    cand[nr].j = j;
+    cand[nr].growing = growing_j;
+    cand[nr].d = std::sqrt(d2);
+    cand[nr].rj = rj;
+    nr += d2 < reach * reach;
+  }
+  return nr;
+}
+
+/* grower k's walls within its regular radius: each limits g; their gaps into hw_ */
+void Growth::limit_by_walls(size_t k, int i, double r, double r_reg, mcg::GrowthLimit &g)
+{
+  double **const x = atom->x;
+  double delta[3];
+  hw_.clear();
+  for (int w = pwall_start_[k]; w < pwall_start_[k + 1]; ++w) {
+    const double h = primitive_walls_[pwall_[w]]->resolveContact(x[i], r, delta) + r;
+    g.wall(h);
+    if (h < r_reg) hw_.push_back(h);
+  }
+  for (const TriRef &t : tri_[k]) {
+    int barysign;
+    const double h = t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r;
+    g.wall(h);
+    if (h < r_reg) hw_.push_back(h);
+  }
+}
+
+/* grower k (atom i) from r to r_new: the work done on the contacts of the look (a growing
+   neighbour counts its own increment; one out of contact after the jump adds exactly 0) and on
+   its walls, and its spin (I omega kept while the moment of inertia 0.4 m r^2 grows, or omega
+   kept) with the change of its rotational energy */
+void Growth::grow(size_t k, int i, double r, double r_new, int nr, LookSums &sum)
+{
+  ContactTable *const table = factor_->pair_table();
+  const int krow = table ? krow_[k] : 0;
+  for (int c = 0; c < nr; ++c)
+    sum.work += mcg::growth_work(table ? table->kn_at(krow + kcol_[cand_[c].j]) : 0.0, r, r_new, cand_[c].rj,
+                                 cand_[c].d);
+  for (double hh : hw_) sum.work += mcg::growth_work(kii_[k], r, r_new, 0.0, hh);
+  double *const w = atom->omega[0] + 3 * i;
+  const double ke_rot = 0.2 * atom->rmass[i] * r * r * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  if (s_.keep_spin) {
+    const double s = mcg::spin_scale(r, r_new);
+    for (int d = 0; d < 3; ++d) w[d] *= s;
+    sum.rot += ke_rot * (r * r / (r_new * r_new) - 1.0);  // L^2 / (2 I) with I growing
+  } else {
+    sum.rot += ke_rot * (r_new * r_new / (r * r) - 1.0);  // omega kept, I growing
+  }
+  atom->radius[i] = r_new;
+}
+
+/* held by a neighbour (or a wall): the first neighbour of the look that holds it alone is
+   tried first at the next look */
+void Growth::remember_holder(size_t k, int i, double r, int nr, const mcg::GrowthLimit &g)
+{
+  for (int c = 0; c < nr; ++c)
+    if (g.bound_of(cand_[c].d, cand_[c].rj, cand_[c].growing) <= r) {
+      held_[k] = cand_[c].j;
+      held_tags_[k] = std::make_pair(atom->tag[i], atom->tag[cand_[c].j]);
+      return;
+    }
+}
+
+/* each shrunk entity grows as far as the rule and the overlap cap allow */
+bool Growth::step()
+{
+  if (ngrow_global_ == 0) return false;
+  const int since = steps_to_look();
+  if (since == 0) return false;
+  const double t0 = MPI_Wtime();
+  prepare_look();
+  const double *const xs = atom->x ? atom->x[0] : nullptr;
+  const double *const radius = atom->radius;
+  const bool relax = s_.rule == mcg::GrowthRule::Relax;
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
-  double ratio = 0.0, work = 0.0, rot = 0.0;  // rot: change of the growers' rotational energy
-  // the atoms' coordinates and spins are contiguous arrays (LAMMPS' 2-d arrays): xs + 3 j is x[j]
-  // without the load of the row pointer
-  const double *const xs = x ? x[0] : nullptr;
-  double *const os = omega ? omega[0] : nullptr;
+  const double threshold = free_only ? 0.0 : s_.threshold;
+  LookSums sum;
   for (size_t k = 0; k < grow_.size(); ++k) {
     const int i = grow_[k];
     const double r = radius[i], r_reg = rreg_[i];
     if (r >= r_reg) continue;
-    const double kii = kii_[k];
-    const double rate_step = relax ? since * rate1_[k] : -1.0;
-    const double threshold = free_only ? 0.0 : s_.threshold, rate = free_only ? 0.0 : rate_step;
+    const double rate = free_only ? 0.0 : (relax ? since * rate1_[k] : -1.0);
     mcg::GrowthLimit g(r, r_reg, threshold, rate);
-    const int *const nb = near_.data() + near_start_[k];
-    const int nnb = near_start_[k + 1] - near_start_[k];
-    const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
     // held at its radius at the last look by neighbour j (an overlap of the allowance or
     // more): while j alone still holds it, it does not grow, whatever the rest of the look
     // would find; the look stops there (the same radius, spin and work as the whole look; only
     // the overlap reported for it is j's)
     if (held_[k] >= 0) {
       const int j = held_[k];
-      const double *const xj = xs + 3 * j;
-      const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
+      const double *const xi = xs + 3 * i, *const xj = xs + 3 * j;
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double rj = radius[j];
       g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < rreg_[j] * SHRUNK);
       if (g.held()) {
-        ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
+        sum.ratio = std::max(sum.ratio, g.max_overlap() / (2.0 * r));
         continue;
       }
       held_[k] = -1;
       g = mcg::GrowthLimit(r, r_reg, threshold, rate);
     }
-    // a neighbour that i cannot touch even at its regular radius (a growing one: sharing the
-    // gap) changes nothing: the larger of the two reaches is tested first, without j's regular
-    // radius, and without a branch (the test goes either way about half the time): the
-    // candidates are written in list order and counted (cand[].d: the squared distance)
-    Cand *const cand = cand_.data();
-    int nc = 0;
-    for (int q = 0; q < nnb; ++q) {
-      const int j = nb[q];
-      const double *const xj = xs + 3 * j;
-      const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      const double reach_any = mcg::look_reach(r, r_reg, radius[j], true);
-      cand[nc].j = j;
-      cand[nc].d = d2;
-      nc += d2 < reach_any * reach_any;
-    }
-    // those within the look's reach, compacted in place in list order (cand[].d: the distance),
-    // again without a branch (j's reach depends on whether it grows: either way in a bed)
-    int nr = 0;
-    for (int c = 0; c < nc; ++c) {
-      const int j = cand[c].j;
-      const double d2 = cand[c].d;
-      const double rj = radius[j];
-      const bool growing_j = rj < rreg_[j] * SHRUNK;
-      const double reach = mcg::look_reach(r, r_reg, rj, growing_j);
-      cand[nr].j = j;
-      cand[nr].growing = growing_j;
-      cand[nr].d = std::sqrt(d2);
-      cand[nr].rj = rj;
-      nr += d2 < reach * reach;
-    }
-    for (int c = 0; c < nr; ++c) g.neighbour(cand[c].d, cand[c].rj, cand[c].growing);
-    double delta[3];
-    hw_.clear();
-    for (int w = pwall_start_[k]; w < pwall_start_[k + 1]; ++w) {
-      const double h = primitive_walls_[pwall_[w]]->resolveContact(x[i], r, delta) + r;
-      g.wall(h);
-      if (h < r_reg) hw_.push_back(h);
-    }
-    for (const TriRef &t : tri_[k]) {
-      int barysign;
-      const double h = t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r;
-      g.wall(h);
-      if (h < r_reg) hw_.push_back(h);
-    }
+    const int nr = within_reach(k, i, r, r_reg);
+    for (int c = 0; c < nr; ++c) g.neighbour(cand_[c].d, cand_[c].rj, cand_[c].growing);
+    limit_by_walls(k, i, r, r_reg, g);
     if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
-    if (r_new > r) {
-      // work done on the contacts (a growing neighbour counts its own increment); a neighbour
-      // out of contact after the jump adds exactly 0 (it was out of contact before it too)
-      const int krow = table ? krow_[k] : 0;
-      for (int c = 0; c < nr; ++c)
-        work += mcg::growth_work(table ? table->kn_at(krow + kcol_[cand[c].j]) : 0.0, r, r_new, cand[c].rj, cand[c].d);
-      for (double hh : hw_) work += mcg::growth_work(kii, r, r_new, 0.0, hh);
-      // angular momentum kept while the moment of inertia 0.4 m r^2 grows
-      const double *const w = os + 3 * i;
-      const double ke_rot = 0.2 * atom->rmass[i] * r * r * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-      if (s_.keep_spin) {
-        const double s = mcg::spin_scale(r, r_new);
-        for (int d = 0; d < 3; ++d) os[3 * i + d] *= s;
-        rot += ke_rot * (r * r / (r_new * r_new) - 1.0);  // L^2 / (2 I) with I growing
-      } else {
-        rot += ke_rot * (r_new * r_new / (r * r) - 1.0);  // omega kept, I growing
-      }
-      radius[i] = r_new;
-    } else if (g.held()) {
-      // held by a neighbour (or a wall): the first neighbour that holds it alone is tried first
-      // at the next look
-      for (int c = 0; c < nr; ++c)
-        if (g.bound_of(cand[c].d, cand[c].rj, cand[c].growing) <= r) {
-          held_[k] = cand[c].j;
-          held_tags_[k] = std::make_pair(atom->tag[i], atom->tag[cand[c].j]);
-          break;
-        }
-    }
-    ratio = std::max(ratio, g.max_overlap() / (2.0 * r));
+    if (r_new > r)
+      grow(k, i, r, r_new, nr, sum);
+    else if (g.held())
+      remember_holder(k, i, r, nr, g);
+    sum.ratio = std::max(sum.ratio, g.max_overlap() / (2.0 * r));
   }
-  max_overlap_ratio_ = ratio;
+  max_overlap_ratio_ = sum.ratio;
   // collective (ngrow_global_ is the same on all ranks)
-  double mine[2] = {work, rot}, all[2];
+  double mine[2] = {sum.work, sum.rot}, all[2];
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
   work_ += all[0];
   rot_energy_ += all[1];

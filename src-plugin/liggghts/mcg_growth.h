@@ -107,6 +107,15 @@ class Growth : protected Pointers {
   void collect_wall_neighbours();
   void contact_keys();
   double kn(int itype, int jtype, int li, int lj) const;
+  // the stages of a look (step()): its schedule, its inputs brought up to date, and per grower
+  // the neighbours within reach, the walls, the growth itself or the neighbour that held it
+  struct LookSums { double ratio = 0.0, work = 0.0, rot = 0.0; };  // rot: change of the rotational energy
+  int steps_to_look();
+  void prepare_look();
+  int within_reach(size_t k, int i, double r, double r_reg);
+  void limit_by_walls(size_t k, int i, double r, double r_reg, mcg::GrowthLimit &g);
+  void grow(size_t k, int i, double r, double r_new, int nr, LookSums &sum);
+  void remember_holder(size_t k, int i, double r, int nr, const mcg::GrowthLimit &g);
 
   FixMcgFactor *factor_;
   Settings s_;
