@@ -11,7 +11,8 @@ cost_small.csv for the estimate against the reduced reference in full flow, scal
 paper-size reference's grains), with the paper's numbers beside ours; the rows are the
 variants as the example runs them (neighbour style bin) unless a row of style multi is in the
 cost files (the conical example's MCG default), which then gives the cost; and the
-rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv).
+rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv; its t_n
+estimated as the conical one's, from the reduced slab's no CG in its cost_small.csv).
 """
 import argparse
 import csv
@@ -50,17 +51,27 @@ def table():
             r["label"], t, delta, float(r["paper_delta"]),
             ("%.2g" % float(c["entity_step_ratio"])) if c else "",
             ("<= %.2g" % float(c["t_n"])) if c else "", est, r["paper_t_norm"]))
-    # the rectangular hopper in the paper's box: no delta and no t_n until its no-CG run exists
-    rect = os.path.join(ROOT, "validation", "rectangular_hopper", "paper.csv")
+    # the rectangular hopper in the paper's box: no delta until its no-CG run exists; t_n
+    # estimated from the reduced slab's no CG in full flow (cost_small.csv), scaled to the box's
+    # grains (the primaries the MCG run holds)
+    rect_dir = os.path.join(ROOT, "validation", "rectangular_hopper")
+    rect = os.path.join(rect_dir, "paper.csv")
+    rflow = rows(os.path.join(rect_dir, "cost_small.csv")) if os.path.exists(
+        os.path.join(rect_dir, "cost_small.csv")) else {}
     if os.path.exists(rect):
         for name, r in rows(rect).items():
             if name == "nocg":
                 continue
             primaries = float(r["primaries_at_opening"])
+            est = "(no flowing reference yet)"
+            if name in rflow and "small_nocg" in rflow:
+                ref = float(rflow["small_nocg"]["cost_cpu_s_per_sim_s"]) * primaries / float(
+                    rflow["small_nocg"]["entities"])
+                est = "est. %.2g" % (float(rflow[name]["cost_cpu_s_per_sim_s"]) / ref)
             out.append("| rectangular hopper: %s | %.2f s | (no CG in the box yet; %.3g kg/s against "
-                       "the paper's no CG %.2g) | %+.3f | %.2g (of no CG) | (no flowing reference yet) | |" % (
+                       "the paper's no CG %.2g) | %+.3f | %.2g (of no CG) | %s | |" % (
                            r["label"], float(r["t_discharged_s"]), float(r["rate_kg_s"]), RECT_PAPER_RATE,
-                           RECT_PAPER_DELTA, float(r["entities_mean"]) / primaries))
+                           RECT_PAPER_DELTA, float(r["entities_mean"]) / primaries, est))
     return "\n".join(out)
 
 

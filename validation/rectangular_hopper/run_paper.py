@@ -5,13 +5,16 @@ friction, 0.16 m of fill, 10 mm slot), in checkpointed stretches.
   validation/rectangular_hopper/run_paper.py [--np 2] [--tend 0.5] [--only mcg421 nocg] [--nice 10]
   validation/rectangular_hopper/run_paper.py --reference   (the no-CG lattice bed, for the cost protocol)
   validation/rectangular_hopper/run_paper.py --collect
+  validation/rectangular_hopper/run_paper.py --small --tend 0.1 --np 1   (the reduced slab, for cost_small.json)
 
 mcg421: MCG 4/2/1 with the example's defaults and the paper's zone heights (0.02 / 0.01 m),
 poured at l = 4. nocg: no CG, poured (about 240,000 grains; hours on 2 cores: run it in
 stretches, it goes on from its last checkpoint). --reference builds the no-CG bed on a lattice
 (-var fill lattice), settles it for 0.01 s and discharges it for 0.01 s: the cost protocol's
 reference window (cost_paper.json), an upper bound as the conical hopper's. Runs live in
-paper_runs/<name>/ (not committed: restart files); --collect writes paper.csv.
+paper_runs/<name>/ (not committed: restart files); --collect writes paper.csv. --small runs the
+same variants at the reduced size (the 16 mm periodic slab, 60 mm fill; paper_runs/small_<name>/)
+with checkpoints every 0.05 s of discharge: the cost protocol times them (cost_small.json).
 """
 import argparse
 import csv
@@ -52,10 +55,12 @@ def run(args):
                             REF_FLOW, args.nice)
         print("nocg lattice: discharged for %.3f s" % t, flush=True)
         return
+    size, pre = ("small", "small_") if args.small else ("paper", "")
     for name in args.only or list(VARIANTS):
         label, var, lmin = VARIANTS[name]
-        var = dict(var, size="paper", tfill=TFILL)
+        var = dict(var, size=size, tfill=TFILL)
         dt = DT_FINE * lmin
+        name = pre + name
         fill_dir = os.path.join(RUNS, "fill_" + name)
         print("%s: fill in %s" % (name, os.path.relpath(fill_dir, ROOT)), flush=True)
         opened = longrun.fill(EXAMPLE, fill_dir, "in.rectangular_hopper", var, args.np, args.nice)
@@ -111,6 +116,9 @@ def main():
     ap.add_argument("--only", nargs="*", choices=list(VARIANTS))
     ap.add_argument("--nice", type=int, default=0, help="run the stretches at this niceness")
     ap.add_argument("--collect", action="store_true")
+    ap.add_argument("--small", action="store_true",
+                    help="the same variants at the reduced size (paper_runs/small_<name>/): their checkpoints "
+                         "time the reduced size by the cost protocol (cost_small.json)")
     ap.add_argument("--reference", action="store_true", help="the no-CG lattice bed for the cost protocol")
     a = ap.parse_args()
     collect(a) if a.collect else run(a)
