@@ -9,8 +9,9 @@ cost per entity and step. In a box of constant cross-section filled to H above t
 entities per primary particle (the same packing at every level). The curve is that ratio for
 fill heights from 0.03 to 0.6 m times the per-entity cost the protocol measured on the reduced
 slab (cost_small.csv); the points are the protocol's t_n of the reduced slab, the entity ratios
-measured at the reduced size (the slab's 60 mm) and in the paper's box (0.16 m: paper.csv, its
-no-CG grains from the poured no-CG fill when that has run), and the paper's own reference bed
+measured at the reduced size (the slab's 60 mm) and in the paper's box (0.16 m: paper.csv), the
+box's t_n estimated from its MCG run timed in the same invocation against the slab's no CG
+scaled to the box's grains (bin lists), and the paper's own reference bed
 (960,000 grains in the 40 x 40 mm box: some 0.5 m, Table 1), where the rule alone is drawn.
 """
 import csv
@@ -61,8 +62,12 @@ def main():
     pts = [("reduced slab, protocol", H_SMALL, small_ent, float(best["t_n"]))]
     box = paper.get("mcg421")
     if box and box.get("primaries_at_opening"):
-        pts.append(("paper box, entities measured", H_BOX, float(box["entities_mean"]) / float(box["primaries_at_opening"]),
-                    None))
+        prim = float(box["primaries_at_opening"])
+        est = None
+        if "mcg421" in cost and "small_nocg" in cost:  # the slab's no CG scaled to the box's grains
+            ref = float(cost["small_nocg"]["cost_cpu_s_per_sim_s"]) * prim / float(cost["small_nocg"]["entities"])
+            est = float(cost["mcg421"]["cost_cpu_s_per_sim_s"]) / ref
+        pts.append(("paper box, protocol est. (bin)", H_BOX, float(box["entities_mean"]) / prim, est))
     pts.append(("paper's reference bed (rule)", h_paper, ratio(h_paper), ratio(h_paper) * per_entity))
     for label, h, e, t in pts:
         rows.append(dict(fill_height_m="%.3f" % h, rule_entities="%.4f" % ratio(h),
@@ -77,7 +82,7 @@ def main():
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(hs, [ratio(h) * per_entity for h in hs], "-", color="C0", label="rule: entities x %.2f per entity" % per_entity)
     ax.plot(hs, [ratio(h) for h in hs], "--", color="C0", alpha=0.6, label="entities per primary (rule)")
-    marks = {"reduced slab, protocol": ("o", "C1"), "paper box, entities measured": ("s", "C2"),
+    marks = {"reduced slab, protocol": ("o", "C1"), "paper box, protocol est. (bin)": ("s", "C2"),
              "paper's reference bed (rule)": ("^", "C3")}
     for label, h, e, t in pts:
         m, c = marks[label]
