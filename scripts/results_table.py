@@ -15,11 +15,12 @@ rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv; 
 estimated as the conical one's, from the reduced slab's no CG in its cost_small.csv).
 """
 import argparse
-import csv
 import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from mcgtools.tables import read_variants  # noqa: E402
 README = os.path.join(ROOT, "README.md")
 BEGIN, END = "<!-- results:begin (scripts/results_table.py) -->", "<!-- results:end -->"
 CONICAL = os.path.join(ROOT, "validation", "conical_hopper")
@@ -28,8 +29,9 @@ RECT_PAPER_DELTA = -0.018  # the paper's MCG 4/2/1 (Table 2)
 
 
 def rows(path):
-    with open(path) as f:
-        return {r["variant"]: r for r in csv.DictReader(line for line in f if not line.startswith("#"))}
+    if not os.path.exists(path):
+        sys.exit("results_table: %s is missing" % os.path.relpath(path, ROOT))
+    return read_variants(path)
 
 
 def table():
@@ -56,8 +58,7 @@ def table():
     # grains (the primaries the MCG run holds)
     rect_dir = os.path.join(ROOT, "validation", "rectangular_hopper")
     rect = os.path.join(rect_dir, "paper.csv")
-    rflow = rows(os.path.join(rect_dir, "cost_small.csv")) if os.path.exists(
-        os.path.join(rect_dir, "cost_small.csv")) else {}
+    rflow = read_variants(os.path.join(rect_dir, "cost_small.csv"))
     if os.path.exists(rect):
         for name, r in rows(rect).items():
             if name == "nocg":

@@ -1,4 +1,16 @@
-"""Reading what LIGGGHTS writes: text tables (fix print, fix ave/time) and dump custom files."""
+"""Reading what LIGGGHTS writes: text tables (fix print, fix ave/time) and dump custom files;
+and the project's committed result CSVs (one row per variant)."""
+import csv
+import os
+
+
+def read_variants(path):
+    """the rows of a result CSV (lines starting with # skipped) keyed by their 'variant'
+    column; {} when the file is not there"""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return {r["variant"]: r for r in csv.DictReader(line for line in f if not line.startswith("#"))}
 
 
 def read_table(path):

@@ -10,20 +10,33 @@ namespace {
 // a perfectly inelastic merge of two spheres into one at their centre of mass: momentum kept,
 // the translational energy of the relative motion (mu v_rel^2 / 2) lost, and the orbital
 // angular momentum of the pair about its centre (mu r x v_rel) removed
-TEST(Audit, InelasticMergeAtCentreOfMass)
+const double ZERO[3] = {0.0, 0.0, 0.0};
+
+// two partners a and b (no spin) merged into one grain of their mass and momentum placed at
+// `at` (their centre of mass when null); c: their centre of mass
+mcg::Change merge(double ma, double mb, const double xa[3], const double xb[3], const double va[3],
+                  const double vb[3], const double *at, double c[3])
 {
-  const double ma = 2.0, mb = 3.0, m = ma + mb, mu = ma * mb / m;
-  const double xa[3] = {0.0, 0.0, 0.0}, xb[3] = {1.0, 0.0, 0.0};
-  const double va[3] = {0.5, 1.0, 0.0}, vb[3] = {-0.5, -2.0, 0.0}, zero[3] = {0.0, 0.0, 0.0};
-  double c[3], v[3];
+  const double m = ma + mb;
+  double v[3];
   for (int d = 0; d < 3; ++d) {
     c[d] = (ma * xa[d] + mb * xb[d]) / m;
     v[d] = (ma * va[d] + mb * vb[d]) / m;
   }
   mcg::Change e;
-  e.add(-1.0, ma, xa, va, zero, 0.1, c);
-  e.add(-1.0, mb, xb, vb, zero, 0.1, c);
-  e.add(1.0, m, c, v, zero, 0.2, c);
+  e.add(-1.0, ma, xa, va, ZERO, 0.1, c);
+  e.add(-1.0, mb, xb, vb, ZERO, 0.1, c);
+  e.add(1.0, m, at ? at : c, v, ZERO, 0.2, c);
+  return e;
+}
+
+TEST(Audit, InelasticMergeAtCentreOfMass)
+{
+  const double ma = 2.0, mb = 3.0, m = ma + mb, mu = ma * mb / m;
+  const double xa[3] = {0.0, 0.0, 0.0}, xb[3] = {1.0, 0.0, 0.0};
+  const double va[3] = {0.5, 1.0, 0.0}, vb[3] = {-0.5, -2.0, 0.0};
+  double c[3];
+  const mcg::Change e = merge(ma, mb, xa, xb, va, vb, nullptr, c);
   const double vrel[3] = {va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]};
   const double r[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
   EXPECT_NEAR(e.mass, 0.0, 1e-15);
@@ -40,18 +53,11 @@ TEST(Audit, InelasticMergeAtCentreOfMass)
 // mb (xa - xb) / m, so sum m x changes by mb (xa - xb); momentum is kept as before
 TEST(Audit, MergeAtOnePartnersPlaceMovesTheCentreOfMass)
 {
-  const double ma = 2.0, mb = 3.0, m = ma + mb;
+  const double ma = 2.0, mb = 3.0;
   const double xa[3] = {0.0, 0.5, -1.0}, xb[3] = {1.0, 0.0, 2.0};
-  const double va[3] = {0.5, 1.0, 0.0}, vb[3] = {-0.5, -2.0, 0.0}, zero[3] = {0.0, 0.0, 0.0};
-  double c[3], v[3];
-  for (int d = 0; d < 3; ++d) {
-    c[d] = (ma * xa[d] + mb * xb[d]) / m;
-    v[d] = (ma * va[d] + mb * vb[d]) / m;
-  }
-  mcg::Change e;
-  e.add(-1.0, ma, xa, va, zero, 0.1, c);
-  e.add(-1.0, mb, xb, vb, zero, 0.1, c);
-  e.add(1.0, m, xa, v, zero, 0.2, c);
+  const double va[3] = {0.5, 1.0, 0.0}, vb[3] = {-0.5, -2.0, 0.0};
+  double c[3];
+  const mcg::Change e = merge(ma, mb, xa, xb, va, vb, xa, c);
   for (int d = 0; d < 3; ++d) {
     EXPECT_NEAR(e.moment[d], mb * (xa[d] - xb[d]), 1e-14);
     EXPECT_NEAR(e.momentum[d], 0.0, 1e-15);

@@ -21,6 +21,10 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+try:
+    from mcgtools.tables import read_variants
+except ImportError:
+    sys.exit("where_mcg_pays.py: run it with .venv/bin/python (scripts/setup makes it) or with PYTHONPATH=scripts")
 D0, ANGLE, DP2 = 0.004, 75.0, 320e-6
 PAPER = {"mcg842": (0.040, "MCG 8/4/2 (1)"), "mcg842b": (0.022, "MCG 8/4/2 (2)"), "mcg1684": (0.004, "MCG 16/8/4")}
 ZONES = {"mcg842": (0.030, 0.015, (1.0, 1 / 8.0, 1 / 64.0)), "mcg842b": (0.025, 0.010, (1.0, 1 / 8.0, 1 / 64.0)),
@@ -51,14 +55,6 @@ def ratio(name, D, H, Lo):
     return (w[0] * vf + w[1] * vm + w[2] * vc) / (vf + vm + vc), (vf + vm + vc)
 
 
-def read(path):
-    rows = {}
-    if not os.path.exists(path):
-        return rows
-    for r in csv.DictReader(line for line in open(path) if not line.startswith("#")):
-        rows[r["variant"]] = r
-    return rows
-
 
 def main():
     try:
@@ -67,7 +63,7 @@ def main():
         import matplotlib.pyplot as plt
     except ImportError:
         sys.exit("where_mcg_pays.py: needs matplotlib (run it with .venv/bin/python)")
-    small, paper = read(os.path.join(HERE, "cost_small.csv")), read(os.path.join(HERE, "cost_paper.csv"))
+    small, paper = read_variants(os.path.join(HERE, "cost_small.csv")), read_variants(os.path.join(HERE, "cost_paper.csv"))
     fig, ax = plt.subplots(figsize=(7.5, 5))
     out = []
     colours = {"mcg842": "C0", "mcg842b": "C1", "mcg1684": "C2"}

@@ -19,6 +19,10 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+try:
+    from mcgtools.tables import read_variants
+except ImportError:
+    sys.exit("where_mcg_pays.py: run it with .venv/bin/python (scripts/setup makes it) or with PYTHONPATH=scripts")
 Z1, Z2 = 0.02, 0.01          # the paper's zone heights [m]
 W, D, DP, PHI = 0.04, 0.04, 0.001, 0.6
 PAPER_GRAINS = 960000        # Table 1
@@ -30,14 +34,6 @@ def ratio(H):
     return (min(H, Z2) + max(0.0, min(H, Z1) - Z2) / 8.0 + max(0.0, H - Z1) / 64.0) / H
 
 
-def read(path):
-    rows = {}
-    if not os.path.exists(path):
-        return rows
-    for r in csv.DictReader(line for line in open(path) if not line.startswith("#")):
-        rows[r["variant"]] = r
-    return rows
-
 
 def main():
     try:
@@ -46,8 +42,8 @@ def main():
         import matplotlib.pyplot as plt
     except ImportError:
         sys.exit("where_mcg_pays.py: needs matplotlib (run it with .venv/bin/python)")
-    cost = read(os.path.join(HERE, "cost_small.csv"))
-    paper = read(os.path.join(HERE, "paper.csv"))
+    cost = read_variants(os.path.join(HERE, "cost_small.csv"))
+    paper = read_variants(os.path.join(HERE, "paper.csv"))
     if "small_mcg421" not in cost:
         sys.exit("cost_small.csv has no small_mcg421 row: run scripts/bench/cost.py on cost_small.json first")
     best = min((r for n, r in cost.items() if n.startswith("small_mcg421")), key=lambda r: float(r["t_n"]))
