@@ -105,22 +105,35 @@ def _record_segment(run_dir, row):
 
 
 def fill(example_dir, fill_dir, script, variables, np_, nice=0):
-    """fill and settle once (-var fillonly 1); returns the opening restart file"""
+    """fill and settle once (-var fillonly 1); returns the opening restart file. With
+    variables["ckpt"] > 0 the fill writes restart/fill.<step>.restart on the way, and a fill
+    that was stopped goes on from the last of them (-var fillcont 1)"""
     opened = os.path.join(fill_dir, "restart", "open.restart")
     if os.path.exists(opened):
         return opened
     os.makedirs(fill_dir, exist_ok=True)
     var = dict(variables, out=fill_dir, fillonly=1)
-    rc, wall = _launch(example_dir, script, var, np_, os.path.join(fill_dir, "log.fill.liggghts"),
-                       os.path.join(fill_dir, "stdout.fill.txt"), nice)
-    if rc != 0 or not os.path.exists(opened):
-        raise RuntimeError("fill in %s failed (rc %d): see stdout.fill.txt there" % (fill_dir, rc))
-    loops = _loop_times(os.path.join(fill_dir, "log.fill.liggghts"))
-    _record_segment(fill_dir, dict(segment="fill", from_step=0, to_step=sum(s for _, s in loops),
-                                   steps=sum(s for _, s in loops), ranks=np_, wall_s="%.1f" % wall,
-                                   loop_s="%.1f" % sum(t for t, _ in loops),
+    cks = [(s, p) for s, p in checkpoints(fill_dir) if os.path.basename(p).startswith("fill.")]
+    step = 0
+    if cks:
+        step, restart = cks[-1]
+        var.update(fillcont=1, restartfile=restart)
+        for _, p in cks[:-1]:  # one checkpoint is enough to go on from
+            os.remove(p)
+    seg = len(glob.glob(os.path.join(fill_dir, "log.fill*.liggghts"))) + 1
+    tag = "fill" if seg == 1 else "fill.%d" % seg
+    log = os.path.join(fill_dir, "log.%s.liggghts" % tag)
+    rc, wall = _launch(example_dir, script, var, np_, log, os.path.join(fill_dir, "stdout.%s.txt" % tag), nice)
+    loops = _loop_times(log)
+    done = sum(s for _, s in loops)
+    _record_segment(fill_dir, dict(segment="fill", from_step=step, to_step=step + done, steps=done, ranks=np_,
+                                   wall_s="%.1f" % wall, loop_s="%.1f" % sum(t for t, _ in loops),
                                    cpu_s="%.1f" % (np_ * sum(t for t, _ in loops)),
                                    revision=_revision(), machine=machine()))
+    if rc != 0 or not os.path.exists(opened):
+        raise RuntimeError("fill in %s stopped (rc %d): see %s there; started again, it goes on from its last "
+                           "checkpoint" % (fill_dir, rc, os.path.basename(log).replace("log.", "stdout.")
+                                           .replace(".liggghts", ".txt")))
     return opened
 
 
@@ -175,10 +188,9 @@ def summary(fill_dir, run_dir):
 
 
 def opening_primaries(fill_dir):
-    """the primary particles the fill held at the opening (its 'MCG opening with N primary
-    particles' line), or None"""
-    p = os.path.join(fill_dir, "stdout.fill.txt")
-    if os.path.exists(p):
+    """the primary particles the fill held at the opening (the 'MCG opening with N primary
+    particles' line of its last stretch), or None"""
+    for p in sorted(glob.glob(os.path.join(fill_dir, "stdout.fill*.txt"))):
         for line in open(p, errors="replace"):
             m = re.match(r"MCG opening with ([0-9.eE+]+) primary particles", line)
             if m:

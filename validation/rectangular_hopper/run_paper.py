@@ -63,7 +63,8 @@ def run(args):
         name = pre + name
         fill_dir = os.path.join(RUNS, "fill_" + name)
         print("%s: fill in %s" % (name, os.path.relpath(fill_dir, ROOT)), flush=True)
-        opened = longrun.fill(EXAMPLE, fill_dir, "in.rectangular_hopper", var, args.np, args.nice)
+        opened = longrun.fill(EXAMPLE, fill_dir, "in.rectangular_hopper", dict(var, ckpt=args.ckpt), args.np,
+                              args.nice)
         t = longrun.advance(EXAMPLE, os.path.join(RUNS, name), "in.rectangular_hopper", dict(var, ckpt=args.ckpt),
                             args.np, opened, int(round(TFILL / dt)), dt, args.tend, args.nice)
         print("%s: discharged for %.3f s" % (name, t), flush=True)
