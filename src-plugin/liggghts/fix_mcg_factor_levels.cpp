@@ -12,6 +12,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "memory.h"
@@ -36,6 +37,8 @@ void FixMcgFactor::refresh(bool setup)
   bool bad = false;
   char msg[400] = "";
   std::vector<double> unknown;
+  const double box_extent =
+      std::min(domain->xprd, std::min(domain->yprd, domain->dimension == 3 ? domain->zprd : domain->yprd));
   for (int i = 0; i < nlocal; ++i) {
     if (l[i] <= 0.0) {
       double f = 2.0 * radius[i] / dp_[type[i]];
@@ -45,6 +48,18 @@ void FixMcgFactor::refresh(bool setup)
                    "Fix mcg/factor: atom %d of type %d has diameter %g, below the primary diameter dp = %g of its "
                    "type (factor %g < 1). Check 'dp' or the insertion's size distribution.",
                    (int)atom->tag[i], type[i], 2.0 * radius[i], dp_[type[i]], f);
+        bad = true;
+        continue;
+      }
+      if (2.0 * radius[i] > box_extent) {
+        // no grain spans the box: a diameter never set (create_atoms makes grains of 1 m) would
+        // otherwise become a huge factor level and overflow the neighbour lists
+        if (!bad)
+          snprintf(msg, sizeof msg,
+                   "Fix mcg/factor: atom %d of type %d has diameter %g m (factor %g), larger than the box "
+                   "(%g m across its narrowest side). Was its diameter set? create_atoms makes grains of 1 m: "
+                   "follow it with 'set ... diameter'.", (int)atom->tag[i], type[i], 2.0 * radius[i], f,
+                   box_extent);
         bad = true;
         continue;
       }

@@ -258,6 +258,13 @@ class BadInput(unittest.TestCase):
         s = base() + "create_atoms 1 single 0.005 0.005 0.005 units box\nset atom 1 diameter 0.0008 density 2500\nrun 0\n"
         self.fails(s, "mcg/factor", "below the primary diameter", "atom 1")
 
+    def test_diameter_never_set(self):
+        # create_atoms makes grains of 1 m; three of them in a 10 mm box crashed (a factor-1000
+        # level overflowed the neighbour lists) before mcg/factor refused them. Break caught:
+        # the box check removed (a segmentation fault or LIGGGHTS' list overflow instead)
+        s = base() + "".join("create_atoms 1 single %g 0.005 0.005 units box\n" % x for x in (0.002, 0.005, 0.008))
+        self.fails(s + "run 1\n", "mcg/factor", "atom 1", "diameter 1 m", "larger than the box", "set ... diameter")
+
     def test_dp_count(self):
         self.fails(base(cgfix="fix cg all mcg/factor dp 0.001 0.001 0.001") + "run 0\n", "dp", "1 or 2")
         self.fails(base(cgfix="fix cg all mcg/factor dp -1") + "run 0\n", "dp", "> 0")
