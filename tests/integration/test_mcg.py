@@ -101,18 +101,21 @@ BUDGET = "f_cg[10] f_cg[11] f_cg[12] f_cg[14] f_cg[15] f_cg[17] f_cg[20] v_pe"
 G = 9.81  # base(): gravity along -z
 
 
-def assert_energy_budget(tc, rows, ke_col, e0, pe0, gravity=True):
+def assert_energy_budget(tc, rows, ke_col, e0, pe0, gravity=True, work_col=None):
     """Energy can only be dissipated: at every sample the kinetic energy is at most the initial
     e0, plus growth's work, plus what the level changes added (kinetic energy, and the
     potential energy g sum m z their placements added), plus the potential energy given up
     since (the last 8 columns of each row, BUDGET). Up to 1 % of the largest budget: the
     velocity-Verlet energy error at contacts (measured: 5e-10 J of budgets above 1e-5 J). Break
     caught: an injection of energy that neither the audit nor growth's work accounts for (a
-    child born overlapping a neighbour it did not inherit, a spin added without the audit)."""
+    child born overlapping a neighbour it did not inherit, a spin added without the audit).
+    work_col: a column with the work a moving wall did since e0 (added to the budget)."""
     worst, top = -1e300, 0.0
     for r in rows:
         w, kr1, kr2, kc1, kc2, grot, mz, pe = r[-8:]
         budget = e0 + w + kr1 + kr2 + kc1 + kc2 + grot + ((G * mz + pe0 - pe) if gravity else 0.0)
+        if work_col is not None:
+            budget += r[work_col]
         top = max(top, budget)
         worst = max(worst, r[ke_col] - budget)
     tc.assertLess(worst, 0.01 * top, "kinetic energy above its budget by %g J (budget up to %g J)" % (worst, top))
@@ -523,6 +526,99 @@ run 10000
         wo = max(max(r[4], r[5]) for r in wb)
         self.assertLess(wo / DP, 0.015 + 0.01, "largest side-wall overlap %g" % wo)
         assert_energy_budget(self, wb, 6, e0, pe0)
+
+
+    def test_zone_cutting_a_pressed_mesh_wall(self):
+        # hard case: a zone boundary cuts an inclined mesh wall (a 37 degree slope, z = 0.012 (1 -
+        # x / 0.016)) with a bed of factor-2 grains pressed onto it by its own weight (16 mm
+        # deep); the zone (x < 8 mm) refines the grains on its half of the slope, those against
+        # the mesh among them. Asserted: no child centre beyond the slope, the slope's overlaps
+        # those of the cap and the bed's weight, the kinetic energy within its budget, the mass
+        # kept. Breaks caught: children laid out 1.5 x further from the parent's centre (one
+        # passes through the slope and is lost); children born 0.05 m/s faster than the parent
+        # without the audit knowing (kinetic energy 3.9e-7 J above a budget of 6.1e-6 J).
+        files = {"slope.stl": stl.stl_text([((0.0, -0.001, 0.012), (0.016, -0.001, 0.0), (0.016, 0.009, 0.0)),
+                                            ((0.0, -0.001, 0.012), (0.016, 0.009, 0.0), (0.0, 0.009, 0.012))],
+                                           "slope")}
+        s = base(lx=0.016, ly=0.008, lz=0.03, boundary="f p f", floor=False)
+        s += "fix smesh all mesh/surface file slope.stl type 2\n"
+        s += "fix slope all wall/gran model hooke/cg tangential history/cg mesh n_meshes 1 meshes smesh scaling l2\n"
+        for k, x in (("1", 0.0), ("2", 0.016)):
+            s += "fix side%s all wall/gran model hooke/cg tangential history/cg primitive type 2 xplane %g " \
+                 "scaling l2\n" % (k, x)
+        s += fill(0.002, 0.3, 0.0135, 0.029, lx=0.016, ly=0.008).replace("block 0 0.016", "block 0.001 0.015")
+        # signed distance of a centre above the slope, and the overlap with it
+        c, n = 0.012 / 0.016, math.sqrt(1.0 + (0.012 / 0.016) ** 2)
+        s += """
+run 40000
+run 0 post no
+print "MCG e0 $(v_etot) $(v_pe)"
+region half block INF 0.008 INF INF INF INF units box
+fix fine all mcg/refine region half target 1 every 100
+compute rad all property/atom radius
+variable dsl atom (z-0.012+{c}*x)/{n}
+variable osl atom c_rad-v_dsl
+compute sl all reduce min v_dsl
+compute so all reduce max v_osl
+fix wb all ave/time 10 1 10 c_sl c_so c_dmax v_etot {budget} file wb.txt
+run 10000
+""".format(c=c, n=n, budget=BUDGET) + STATE.format(tag="after") + LEVELS.format(tag="lev")
+        s = s.replace("run 40000\n", "run 40000\n" + STATE.format(tag="before"), 1)
+        wd, out = H.run(s, files=files)
+        e0, pe0 = H.marked(out, "e0")
+        b, a = state(out, "before"), state(out, "after")
+        lev = levels_of(out, "lev")
+        self.assertGreater(a["nref"], 20, "the zone refined too few grains: %s" % lev)
+        self.assertGreater(lev.get(2.0, 0), 20, "the zone refined the whole bed: %s" % lev)
+        self.assertLessEqual(abs(a["mass"] - b["mass"]), 1e-12 * b["mass"])
+        wb = series(os.path.join(wd, "wb.txt"))
+        self.assertGreater(min(r[1] for r in wb), 0.0, "a centre beyond the slope")
+        # the cap (1.5 % of the child's diameter) and the bed's weight on the slope
+        self.assertLess(max(r[2] for r in wb) / DP, 0.015 + 0.01, "largest slope overlap %g" % max(r[2] for r in wb))
+        self.assertLess(max(r[3] for r in wb) / DP, 0.015 + 0.01)
+        assert_energy_budget(self, wb, 4, e0, pe0)
+
+    def test_refined_on_a_moving_wall(self):
+        # hard case: a bed of factor-2 grains on a floor that moves (LIGGGHTS' shear: the floor
+        # slides along x at 0.05 m/s under a periodic box), dragged by friction for 0.12 s; then
+        # every grain in the lowest 3 mm, those in sliding contact with the moving floor, is
+        # refined. Asserted: no centre below the floor, its overlaps those of the cap and the
+        # bed's weight, the mass kept, and the kinetic energy within its budget with the work
+        # the moving floor does (sum of its forces on the grains times its velocity, integrated)
+        # added to growth's and the audit's. Breaks caught: children born 0.05 m/s faster than
+        # the parent without the audit knowing (2.4e-6 J above a budget of 2.2e-5 J); children
+        # laid out 1.5 x further out (floor overlaps 0.19 d).
+        s = base(lx=0.012, ly=0.012, lz=0.03, boundary="p p f", floor=False)
+        s += "fix floor all wall/gran model hooke/cg tangential history/cg primitive type 2 zplane 0.0 " \
+             "shear x 0.05 store_force yes scaling l2\n"
+        s += fill(0.002, 0.3, 0.0015, 0.02)
+        s += """
+compute rad all property/atom radius
+variable of atom c_rad-z
+compute of all reduce max v_of
+variable zmin equal bound(all,zmin)
+compute fw all reduce sum f_force_floor[1]
+variable pw equal c_fw*0.05
+run 40000
+""" + STATE.format(tag="before") + """
+print "MCG e0 $(v_etot) $(v_pe)"
+region low block INF INF INF INF INF 0.003 units box
+fix fine all mcg/refine region low target 1 every 100
+fix pwa all ave/time 1 1 1 v_pw ave running
+variable ww equal f_pwa*(step-40000)*dt
+fix wb all ave/time 10 1 10 v_zmin c_of c_dmax v_ww v_etot {budget} file wb.txt
+run 10000
+""".format(budget=BUDGET) + STATE.format(tag="after")
+        wd, out = H.run(s)
+        b, a = state(out, "before"), state(out, "after")
+        e0, pe0 = H.marked(out, "e0")
+        self.assertGreater(a["nref"], 20)
+        self.assertLessEqual(abs(a["mass"] - b["mass"]), 1e-12 * b["mass"])
+        wb = series(os.path.join(wd, "wb.txt"))
+        self.assertGreater(min(r[1] for r in wb), 0.0, "a centre below the moving floor")
+        self.assertLess(max(r[2] for r in wb) / DP, 0.015 + 0.01, "largest floor overlap %g" % max(r[2] for r in wb))
+        self.assertLess(max(r[3] for r in wb) / DP, 0.015 + 0.01)
+        assert_energy_budget(self, wb, 5, e0, pe0, work_col=4)
 
 
 class RatioSixteen(unittest.TestCase):
