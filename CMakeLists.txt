@@ -77,6 +77,9 @@ add_library(mcg_plugin_obj OBJECT ${MCG_PLUGIN_SOURCES})
 target_include_directories(mcg_plugin_obj PRIVATE "${CMAKE_SOURCE_DIR}/src-plugin/liggghts"
                            "${CMAKE_SOURCE_DIR}/src-plugin/physics")
 target_include_directories(mcg_plugin_obj SYSTEM PRIVATE "${LIGGGHTS_SRC}")
+# Eigen (header-only, libeigen3-dev) for the physics headers' vector algebra
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(mcg_plugin_obj PRIVATE Eigen3::Eigen)
 target_compile_definitions(mcg_plugin_obj PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX LAMMPS_GZIP)
 target_compile_options(mcg_plugin_obj PRIVATE -Wall -Wextra $<$<BOOL:${MCG_WERROR}>:-Werror>)
 # error messages name the plugin's files relative to the checkout (src-plugin/liggghts/...), as

@@ -9,7 +9,7 @@ add_executable(mcg_unit_tests ${UNIT_SOURCES})
 target_include_directories(mcg_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src-plugin/physics)
 target_compile_options(mcg_unit_tests PRIVATE -Wall -Wextra)
 set_target_properties(mcg_unit_tests PROPERTIES CXX_STANDARD 14)
-target_link_libraries(mcg_unit_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_link_libraries(mcg_unit_tests PRIVATE GTest::gtest GTest::gtest_main Eigen3::Eigen)
 include(GoogleTest)
 gtest_discover_tests(mcg_unit_tests PROPERTIES LABELS unit)
 

@@ -27,7 +27,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 const char *const KNOWN = "every, region, constriction, ladder, lmax, lmin, width, refine_below, coarsen_above, coarsen, "
-                          "search, orient, seed";
+                          "search, orient, spin, seed";
 }
 
 FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
@@ -87,6 +87,9 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(k, "orient") == 0) {
       refine_opt_.random = a.second_of(iarg, "axes", "random");
+      iarg += 2;
+    } else if (strcmp(k, "spin") == 0) {
+      refine_opt_.rigid = a.second_of(iarg, "paper", "rigid");
       iarg += 2;
     } else if (strcmp(k, "seed") == 0) {
       refine_opt_.seed = (unsigned long long)a.integer(iarg, 1, "a positive integer");

@@ -2,7 +2,7 @@
 
    fix ID group mcg/adapt every N constriction MESH (ladder l1 l2 ... | lmax L lmin F)
                           [region R] [width w] [refine_below Nr] [coarsen_above Nc] [search s]
-                          [coarsen yes|no] [orient axes|random] [seed S]
+                          [coarsen yes|no] [orient axes|random] [spin paper|rigid] [seed S]
 
    Every N steps each entity of the group (inside region R, if given) whose factor lies on the
    ladder gets its resolution number N = (s + w) / (l d_p) from its distance s to the

@@ -21,7 +21,7 @@
 
 using namespace LAMMPS_NS;
 
-FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false), random_(false), seed_(0)
+FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, narg, arg), touching_(false), random_(false), rigid_(false), seed_(0)
 {
   char msg[200];
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
@@ -33,11 +33,14 @@ FixMcgRefine::FixMcgRefine(LAMMPS *lmp, int narg, char **arg) : FixMcgZone(lmp, 
     } else if (strcmp(arg[iarg], "orient") == 0) {
       random_ = a.second_of(iarg, "axes", "random");
       iarg += 2;
+    } else if (strcmp(arg[iarg], "spin") == 0) {
+      rigid_ = a.second_of(iarg, "paper", "rigid");
+      iarg += 2;
     } else if (strcmp(arg[iarg], "seed") == 0) {
       seed_ = (unsigned long long)a.integer(iarg, 1, "a positive integer");
       iarg += 2;
     } else {
-      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern, orient, seed)", arg[iarg]);
+      snprintf(msg, sizeof msg, "unknown keyword '%s' (known: region, target, every, pattern, orient, spin, seed)", arg[iarg]);
       error->fix_error(FLERR, this, msg);
     }
   }
@@ -66,6 +69,7 @@ int FixMcgRefine::apply(LIGGGHTS_MCG::Entities &e)
   opt.touching = touching_;
   opt.random = random_;
   opt.seed = seed_;
+  opt.rigid = rigid_;
   for (int p : parents) LIGGGHTS_MCG::refine_entity(lmp, factor_, e, p, target_, opt);
   return (int)parents.size();
 }

@@ -38,6 +38,7 @@ class FixMcgRefine : public FixMcgZone {
  private:
   bool touching_;  // the earlier, touching pattern (comparison runs)
   bool random_;    // orient random: each pattern turned by its own uniform rotation
+  bool rigid_;     // spin rigid: the children move as the parent's rigid body (split_spin.h)
   unsigned long long seed_;
 };
 

@@ -18,6 +18,7 @@
 #include "audit.h"
 #include "pairing.h"
 #include "refine_pattern.h"
+#include "split_spin.h"
 
 namespace LIGGGHTS_MCG {
 
@@ -41,10 +42,17 @@ void refine_entity(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, int p, double
   // the paper's spin rule (omega l_parent / l_child) holds at the regular sizes; growth keeps
   // I omega, so a shrunk parent spins (R_reg / R)^2 faster than it will at its regular size,
   // and a child is born spinning (r_reg / rs)^2 faster than it will once grown
+  // (spin rigid: the children turn with the parent as one rigid body, keeping its angular
+  // momentum, never faster than it: split_spin.h)
   const double R_reg = factor->regular_radius(p);
   const double s = l / pat.child_factor *
                    (factor->keeps_spin() ? (r_reg / rs) * (r_reg / rs) * (R / R_reg) * (R / R_reg) : 1.0);
-  const double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
+  double w[3] = {atom->omega[p][0] * s, atom->omega[p][1] * s, atom->omega[p][2] * s};
+  if (opt.rigid) {
+    const Eigen::Vector3d wr =
+        mcg::rigid_split_spin(pat, rs / R, Eigen::Vector3d(atom->omega[p][0], atom->omega[p][1], atom->omega[p][2]));
+    for (int d = 0; d < 3; ++d) w[d] = wr[d];
+  }
   mcg::Change audit;  // about the parent's centre, which is the children's
   audit.events = 1;
   audit.add(-1.0, m, xp, v, atom->omega[p], R, xp);
@@ -53,8 +61,15 @@ void refine_entity(LAMMPS *lmp, FixMcgFactor *factor, Entities &e, int p, double
     const double xc[3] = {xp[0] + R * pat.pos[c][0], xp[1] + R * pat.pos[c][1], xp[2] + R * pat.pos[c][2]};
     const double mc = (c == pat.k - 1) ? m_left : m / pat.k;  // the masses add up to m exactly
     m_left -= mc;
-    e.create_from(p, xc, rs, pat.child_factor, mc, v, w);
-    audit.add(1.0, mc, xc, v, w, rs, xp);
+    double vc[3] = {v[0], v[1], v[2]};
+    if (opt.rigid) {  // v + w x d
+      const double d[3] = {xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]};
+      vc[0] += w[1] * d[2] - w[2] * d[1];
+      vc[1] += w[2] * d[0] - w[0] * d[2];
+      vc[2] += w[0] * d[1] - w[1] * d[0];
+    }
+    e.create_from(p, xc, rs, pat.child_factor, mc, vc, w);
+    audit.add(1.0, mc, xc, vc, w, rs, xp);
   }
   e.remove(p);
   factor->audit(FixMcgFactor::ZoneOp::Refine, audit);

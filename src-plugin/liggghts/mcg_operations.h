@@ -26,6 +26,7 @@ struct RefineOptions {
   bool touching = false;         // the earlier pattern whose children touch (comparison runs)
   bool random = false;           // each pattern turned by its own uniform rotation
   unsigned long long seed = 0;   // of that rotation (with the parent's tag and the step)
+  bool rigid = false;            // spin rigid: the children move as the parent's rigid body
 };
 
 /* replace local entity p (full size, factor above target) by the children of the pattern

@@ -173,6 +173,36 @@ class SpinThroughGrowth(unittest.TestCase):
         lz_parent = 0.4 * 8 * MP * DP ** 2 * 100.0
         self.assertAlmostEqual(lz[-1] / lz_parent, 0.5, delta=5e-6)
 
+    def test_refined_spinning_grain_rigid(self):
+        # spin rigid: the children move as the parent's rigid body at w' = 0.4 w / J, J / (M R^2)
+        # = (2/3) |d|^2 + 0.4 rs^2 (the cube's isotropic inertia about the centre): the audit
+        # shows no change of angular momentum, and the kinetic energy (now partly translation,
+        # the children's orbital motion) falls to 0.4 / J of the parent's. Break caught: the
+        # children given w' but not the velocity w' x d (angular momentum 0.5 of the parent's
+        # lost, no translation)
+        s = empty_space("relax", 0.015) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
+        s += REFINE_ALL.replace("target 1 every 10", "target 1 every 10 spin rigid") + AUDIT
+        wd, out = H.run(s)
+        a = state(out, "after")
+        self.assertEqual(a["n"], 8)
+        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = H.marked(out, "audit")
+        lz_p = 0.4 * 8 * MP * DP ** 2 * 100.0
+        ke_p = 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
+        g = 1.0 + 1e-9
+        d2 = 3.0 * (0.5 * g) ** 2
+        rs = 1.0 - math.sqrt(d2)
+        J = 2.0 / 3.0 * d2 + 0.4 * rs * rs
+        self.assertLess(dl / lz_p, 1e-12)
+        self.assertAlmostEqual((ke_t + ke_r) / ke_p, 0.4 / J - 1.0, delta=1e-9)
+        # the orbital share: (2/3) |d|^2 / J of what the children hold
+        self.assertAlmostEqual(ke_t / ke_p, 0.4 / J * (2.0 / 3.0 * d2) / J, delta=1e-9)
+        self.assertEqual((c_t, c_r, c_l), (0.0, 0.0, 0.0))
+        al = audit_line(out, "refinements")
+        self.assertLess(abs(al["momentum"]), 1e-18)
+        self.assertEqual(a["shrunk"], 0)
+        for p in a["p"]:
+            self.assertLess(abs(p), 1e-18)
+
     def test_merged_spinning_pair(self):
         # growth watched, and so within a small skin (a build every few steps)
         for kw in (dict(growth_steps=200), dict(growth_steps=200, skin=0.0001)):

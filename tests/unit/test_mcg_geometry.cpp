@@ -9,6 +9,7 @@
 #include "tolerances.h"
 #include "pairing.h"
 #include "refine_pattern.h"
+#include "split_spin.h"
 
 using namespace mcg;
 
@@ -115,6 +116,58 @@ TEST(Refine, TurnedPatternKeepsEverythingAndHasNoPreferredDirection)
   EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 3, 3));
   EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(2, 2, 3));
   EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 2, 4));
+}
+
+/* the children's angular momentum about the parent's centre (orbital + spin) and kinetic energy
+   of their rotation about it, per parent mass, for the common spin wc (pos in units of R) */
+static void split_motion(const mcg::RefinePattern &p, double rs, const double wc[3], double L[3], double &ke)
+{
+  L[0] = L[1] = L[2] = 0.0;
+  ke = 0.0;
+  for (const auto &d : p.pos) {
+    const double v[3] = {wc[1] * d[2] - wc[2] * d[1], wc[2] * d[0] - wc[0] * d[2], wc[0] * d[1] - wc[1] * d[0]};
+    const double dxv[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2], d[0] * v[1] - d[1] * v[0]};
+    for (int a = 0; a < 3; ++a) L[a] += (dxv[a] + 0.4 * rs * rs * wc[a]) / p.k;
+    ke += 0.5 * ((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.4 * rs * rs * (wc[0] * wc[0] + wc[1] * wc[1] + wc[2] * wc[2])) / p.k;
+  }
+}
+
+/* Breaks caught: the cap removed (the two-child split about its axis spins 23 x the parent);
+   the orbital part left out of J (the angular momentum is not kept) */
+TEST(Refine, RigidSpinKeepsAngularMomentumAndNoSurfaceOutrunsTheParent)
+{
+  // eight children: the cube's inertia is isotropic, J / (m R^2) = (2/3) |d|^2 + 0.4 rs^2 with
+  // |d|^2 = 3/4 and rs = (2 - sqrt 3) / 2, so w' = 0.4 w / (1/2 + 0.4 rs^2) = 0.7887 w
+  const mcg::RefinePattern p8 = mcg::refine_pattern(2.0, 1.0);
+  const double rs8 = (2.0 - std::sqrt(3.0)) / 2.0;
+  ASSERT_NEAR(p8.start_radius, rs8, 1e-8);  // the siblings' clearance of 1e-9
+  const Eigen::Vector3d w(3.0, -1.0, 2.0);
+  const Eigen::Vector3d w8 = mcg::rigid_split_spin(p8, p8.start_radius, w);
+  const double expect = 0.4 / (0.5 + 0.4 * rs8 * rs8);
+  EXPECT_NEAR(expect, 0.78868, 1e-5);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(w8[a], expect * w[a], 1e-8);
+  // each pattern: the angular momentum 0.4 R^2 w kept (uncapped) or its size cut with the spin
+  // (capped), the kinetic energy never above the parent's 0.2 R^2 |w|^2, |w'| <= |w|
+  for (double l : {2.0, std::cbrt(2.0), std::cbrt(4.0)}) {
+    mcg::RefinePattern p = mcg::refine_pattern(l, 1.0);
+    for (const Eigen::Vector3d &wi : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0.3, -2, 1)}) {
+      const Eigen::Vector3d wc = mcg::rigid_split_spin(p, p.start_radius, wi);
+      double L[3], ke;
+      const double wa[3] = {wc[0], wc[1], wc[2]};
+      split_motion(p, p.start_radius, wa, L, ke);
+      EXPECT_LE(wc.norm(), wi.norm() * (1 + 1e-12)) << "k " << p.k;
+      EXPECT_LE(ke, 0.2 * wi.squaredNorm() * (1 + 1e-12)) << "k " << p.k;
+      const Eigen::Vector3d Lv(L[0], L[1], L[2]);
+      if (wc.norm() < wi.norm() * (1 - 1e-9)) {
+        EXPECT_NEAR((Lv - 0.4 * wi).norm(), 0.0, 1e-12) << "k " << p.k;
+      } else {
+        EXPECT_LE(Lv.norm(), 0.4 * wi.norm() * (1 + 1e-12)) << "k " << p.k;
+      }
+    }
+  }
+  // two children turned about their own axis: J there is 0.4 rs^2, the cap decides (|w'| = |w|)
+  const mcg::RefinePattern p2 = mcg::refine_pattern(std::cbrt(2.0), 1.0);
+  EXPECT_NEAR(mcg::rigid_split_spin(p2, p2.start_radius, Eigen::Vector3d(1, 0, 0)).norm(), 1.0, 1e-12);
 }
 
 TEST(Pairing, NearestAvailableOncePerPass)

@@ -83,6 +83,15 @@ VARIANTS = [
     # the refinement zones' passes every 200 steps instead of 50: each pass that refines
     # something forces a neighbour build (most of an MCG run's builds); an entity moves some
     # 0.1 d_p in 200 steps here
+    # the children's spin at birth (fix mcg/refine spin; growth_spin of fix mcg/factor), at the
+    # example's defaults: the default rule (the paper's spin once grown, I omega kept while
+    # growing: born (r_reg / r_start)^2 = 13.9 x faster), the paper's own (born at 2 omega and
+    # kept at that while growing: growth_spin omega) and spin rigid (the children move as the
+    # parent's rigid body: its angular momentum kept, no surface faster than the parent's)
+    mcg("mcg421_spin_paper", 0.02, 0.01, False, label="defaults, the paper's spin (2 omega while growing)",
+        seeds=SEEDS, grule="relax", grate="0.0003", gevery="30", gspin="omega"),
+    mcg("mcg421_spin_rigid", 0.02, 0.01, False, label="defaults, spin rigid", seeds=SEEDS, grule="relax",
+        grate="0.0003", gevery="30", spin="rigid"),
     mcg("mcg421_rate03_z200", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%, zone passes every 200",
         seeds=SEEDS, grule="relax", grate="0.0003", zevery="200"),
     mcg("mcg421_thr15_rate03_z200", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%, zone passes every 200",
