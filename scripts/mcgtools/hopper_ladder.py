@@ -88,7 +88,8 @@ def _run(case, v, args, name, extra):
     with open(os.path.join(out, "wall_s"), "w") as f:
         f.write("%.2f\n" % wall)
     with open(os.path.join(out, "revision"), "w") as f:
-        f.write(git_revision(case.root) + "\n")
+        # a binary kept aside (--bin) names its revision in MCG_BIN_REVISION, as longrun's runs
+        f.write((os.environ.get("MCG_BIN_REVISION") or git_revision(case.root)) + "\n")
     print("%-10s %.1f s" % (name, wall), flush=True)
 
 

@@ -19,9 +19,10 @@ except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
              "or with PYTHONPATH=scripts")
 
 D0 = 0.004  # orifice diameter [m]: zone distances are given in orifice sizes
+SEEDS = [32452867, 15485941]  # of the filling (the first is the input's default)
 
 
-def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001", **var):
+def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001", seeds=None, **var):
     # the rungs that name no growth rate ran at 0.1 % (the default before the rate03 rungs)
     var.setdefault("grate", "0.001")
     # growth looks every 10 steps (fix mcg/factor's default) unless the rung says: the rungs
@@ -29,7 +30,7 @@ def mcg(name, l, z1, z2, label, paper=None, tnorm=None, study=True, thr="0.001",
     var.setdefault("gevery", "10")
     v = L.Variant(name, label, dict(mode="mcg", l=str(l), z1=str(z1), z2=str(z2), thr=thr, **var), l / 4.0, float(l),
                   paper_delta=paper, paper_tnorm=tnorm, zone_dist=(z2 / D0) if study else None,
-                  main=not label.startswith("MCG 8/4/2 (z2"))
+                  main=not label.startswith("MCG 8/4/2 (z2"), seeds=seeds)
     v.group = "MCG 8/4/2, threshold 0.1 %"
     return v
 
@@ -56,6 +57,14 @@ VARIANTS = [
         grate="0.0003", gevery="30"),
     mcg("mcg842b_rate03_every30", 8, 0.025, 0.01, "MCG 8/4/2 (2) rate 0.03%, looks every 30", study=False,
         grate="0.0003", gevery="30"),
+    # the children's spin at birth at the example's defaults, two seeds each (the comparison of
+    # validation/spin_at_birth.py): the default rule, the paper's (growth_spin omega), spin rigid
+    mcg("mcg842_spin_default", 8, 0.03, 0.015, "MCG 8/4/2 (1) defaults, default spin", study=False,
+        grate="0.0003", gevery="30", seeds=SEEDS),
+    mcg("mcg842_spin_paper", 8, 0.03, 0.015, "MCG 8/4/2 (1) defaults, the paper's spin", study=False,
+        grate="0.0003", gevery="30", gspin="omega", seeds=SEEDS),
+    mcg("mcg842_spin_rigid", 8, 0.03, 0.015, "MCG 8/4/2 (1) defaults, spin rigid", study=False,
+        grate="0.0003", gevery="30", spin="rigid", seeds=SEEDS),
     # geometry-adaptive MCG (fix mcg/adapt, no zones): refine where N = (distance to the orifice's
     # entrance + d0) / (l d_p) < 15, coarsen where N > 40; rate 0.03 % (the default)
     mcg("mcg842_adapt", 8, 0.03, 0.015, "MCG 8/4/2 adaptive (N < 15)", study=False, grate="0.0003", adapt="1"),
