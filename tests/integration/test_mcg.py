@@ -865,6 +865,9 @@ class BadInput(unittest.TestCase):
         self.fails(r + "orient random seed 12x\n", "mcg/refine", "keyword 'seed' needs a positive integer, got '12x'")
         self.fails(r + "orient random seed -3\n", "mcg/refine", "'seed' must be >= 1, got '-3'")
         self.fails(r + "seed 7\n", "mcg/refine", "'seed' is only used with 'orient random'")
+        self.fails(r + "spin fast\n", "mcg/refine", "'spin' expects 'paper' or 'rigid'", "fast")
+        self.fails(r.replace("mcg/refine region r target 1 every 10", "mcg/adapt every 10 lmax 2 lmin 1 width 0.01") + "spin fast\n",
+                   "mcg/adapt", "'spin' expects 'paper' or 'rigid'", "fast")
 
     def test_needs_growth(self):
         s = base(lz=0.02).replace("growth 0.015", "") + single(1, 0.006, 0.006, 0.005, 0.002) + \
