@@ -186,11 +186,11 @@ def difelice_terminal_velocity(rho_p, d, rho, mu, g):
 
 
 class SettlingSphereDiFelice(unittest.TestCase):
-    """the same sphere under the second drag law (dragModel diFelice, one file pair): its
+    """the same sphere under the second drag law (dragProps { dragModel diFelice; }, one file pair): its
     terminal velocity is Di Felice's, which differs from Schiller-Naumann's by some per cent"""
 
     def test_terminal_velocity(self):
-        wd = C.prepare("settling", {"constant/couplingProperties": [(r"^dragModel\s+\S+;", "dragModel diFelice;")]})
+        wd = C.prepare("settling", {"constant/couplingProperties": [(r"^dragProps\s.*$", "dragProps { dragModel diFelice; }")]})
         out = C.run(wd)
         self.assertIn("drag model diFelice", out)
         late, v = settled(self, wd)
@@ -449,11 +449,22 @@ class BadInput(unittest.TestCase):
         self.assertIn("couplingProperties", out)
 
     def test_unknown_drag_law_lists_the_valid_ones(self):
-        wd = C.prepare("packed_bed", {"constant/couplingProperties": [(r"^dragModel\s+\S+;", "dragModel stokes;")]})
+        wd = C.prepare("packed_bed", {"constant/couplingProperties": [(r"^dragProps\s.*$", "dragProps { dragModel stokes; }")]})
         out = C.run(wd, expect_fail=True)
         self.assertIn("stokes", out)
         for name in ("gidaspow", "diFelice"):
             self.assertIn(name, out)
+
+    def test_drag_law_inside_drag_props(self):
+        # the law is the drag force model's own setting: at the top level it is refused with
+        # the line to write instead; without it the drag model says what it needs
+        wd = C.prepare("packed_bed", {"constant/couplingProperties": [(r"^dragProps\s.*$", "dragModel gidaspow;")]})
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("'dragModel' belongs inside dragProps", out)
+        self.assertIn("dragProps { dragModel gidaspow; }", out)
+        wd = C.prepare("packed_bed", {"constant/couplingProperties": [(r"^dragProps\s.*$", "")]})
+        out = C.run(wd, expect_fail=True)
+        self.assertIn("the force model 'drag' needs its law", out)
 
     def test_force_models_refused(self):
         cases = [("(drag lift)", ["Unknown forceModels type lift", "drag", "pressureGradient", "buoyancy"]),

@@ -11,9 +11,9 @@ namespace mcg
 defineTypeNameAndDebug(diFeliceDrag, 0);
 addToRunTimeSelectionTable(dragModel, diFeliceDrag, dictionary);
 
-scalar diFeliceDrag::K(scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel) const
+scalar diFeliceDrag::K(const particleSample& s) const
 {
-    return ::mcg::drag::difelice_grain_K(Vg, eps, rho, mu, dp, urel);
+    return ::mcg::drag::difelice_grain_K(s.vol, s.eps, s.rho, s.mu, s.dp, mag(s.slip));
 }
 
 } // namespace mcg

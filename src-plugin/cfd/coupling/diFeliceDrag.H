@@ -20,7 +20,7 @@ class diFeliceDrag : public dragModel
 public:
     TypeName("diFelice");
     diFeliceDrag(const dictionary& dict) : dragModel(dict) {}
-    scalar K(scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel) const;
+    scalar K(const particleSample& s) const;
 };
 
 } // namespace mcg

@@ -13,12 +13,12 @@ addToRunTimeSelectionTable(forceModel, dragForce, dictionary);
 dragForce::dragForce(const dictionary& dict, const fvMesh& mesh, const word& name)
 :
     forceModel(dict, mesh, name),
-    law_(dragModel::New(dict))
+    law_(dragModel::New(props_, dict))
 {}
 
 vector dragForce::force(const particleSample& s, scalar& K) const
 {
-    K = law_->K(s.vol, s.dp, s.eps, s.rho, s.mu, mag(s.slip));
+    K = law_->K(s);
     return K*s.slip;
 }
 

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
   liggghts-mcg: force model 'drag'.  GPL-2.0-or-later.
 
-  F = K (u_f - v), K from the drag law named by couplingProperties' dragModel (gidaspow,
+  F = K (u_f - v), K from the drag law that dragProps names (dragModel gidaspow or
   diFelice: dragModel.H), with volume-based CG scaling. Coupled: the fluid takes -F back,
   implicitly under momentumCoupling semiImplicit.
 \*---------------------------------------------------------------------------*/

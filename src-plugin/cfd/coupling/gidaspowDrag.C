@@ -11,9 +11,9 @@ namespace mcg
 defineTypeNameAndDebug(gidaspowDrag, 0);
 addToRunTimeSelectionTable(dragModel, gidaspowDrag, dictionary);
 
-scalar gidaspowDrag::K(scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel) const
+scalar gidaspowDrag::K(const particleSample& s) const
 {
-    return ::mcg::drag::grain_drag_coefficient(Vg, eps, rho, mu, dp, urel);
+    return ::mcg::drag::grain_drag_coefficient(s.vol, s.eps, s.rho, s.mu, s.dp, mag(s.slip));
 }
 
 } // namespace mcg

@@ -19,7 +19,7 @@ class gidaspowDrag : public dragModel
 public:
     TypeName("gidaspow");
     gidaspowDrag(const dictionary& dict) : dragModel(dict) {}
-    scalar K(scalar Vg, scalar dp, scalar eps, scalar rho, scalar mu, scalar urel) const;
+    scalar K(const particleSample& s) const;
 };
 
 } // namespace mcg

@@ -5,7 +5,7 @@
       liggghtsScript      in.liggghts;       // the DEM input (relative to the case)
       liggghtsArguments   ("-var" "size" "small"); // optional command-line arguments (strings)
       forceModels         (drag pressureGradient);  // forceModel.H: drag, pressureGradient, buoyancy
-      dragModel           gidaspow;          // the law of 'drag': gidaspow | diFelice
+      dragProps           { dragModel gidaspow; } // the law of 'drag': gidaspow | diFelice
       voidFractionModel   porousCube;        // centre | divided | porousCube
       momentumCoupling    semiImplicit;      // or explicit
       alphaMin            0.3;               // floor of the void fraction
@@ -48,8 +48,8 @@ class particleCoupling
     PtrList<forceModel> forces_;    // in the order of forceModels
     bool usesSlip_;                 // a model reads the slip velocity (drag)
     bool implicit_;
-    bool superficialSlip_;  // slip from the superficial face fluxes (see evolve)
-    bool trilinear_;        // eps and fluid velocity interpolated to the particle (see evolve)
+    bool superficialSlip_;  // slip from the superficial face fluxes (see forces)
+    bool trilinear_;        // eps and fluid velocity interpolated to the particle (see forces)
     List<FixedList<label, 6>> nb_;  // trilinear: neighbour cell in -x +x -y +y -z +z (-1: none)
     scalar alphaMin_;
     label nDem_;

@@ -6,10 +6,8 @@
       voidFractionModel  porousCube;   // centre | divided | porousCube
 
   Each model shares a particle's volume, computed from its actual (possibly shrunk)
-  diameter, among cells: weights that sum to one (physics/voidfraction.h).
-  porousCube (the paper's) needs an axis-aligned hexahedral mesh (checked); a cube larger
-  than a cell (a coarse grain on a mesh that is not coarsened with it) spreads over every
-  cell it covers.
+  diameter, among cells: weights that sum to one (physics/voidfraction.h). Each model is one
+  file pair (<name>VoidFraction.H/.C) that registers itself in the run-time selection table.
 \*---------------------------------------------------------------------------*/
 #ifndef mcgVoidFractionModel_H
 #define mcgVoidFractionModel_H
@@ -80,41 +78,6 @@ public:
     ) const = 0;
 };
 
-
-class centreVoidFraction : public voidFractionModel
-{
-public:
-    TypeName("centre");
-    centreVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search)
-    : voidFractionModel(dict, mesh, search) {}
-    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
-};
-
-
-class dividedVoidFraction : public voidFractionModel
-{
-    List<vector> offsets_;
-public:
-    TypeName("divided");
-    dividedVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search);
-    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
-};
-
-
-class porousCubeVoidFraction : public voidFractionModel
-{
-    scalar minCellEdge_;
-    List<boundBox> cellBb_;
-    List<FixedList<label, 6>> nb_;  // per cell: its neighbour in -x +x -y +y -z +z (-1: none)
-
-    //- the cell holding q by a walk from box to box (at most maxSteps cells; -1: stopped at a
-    //  cell without a neighbour on that side)
-    label walk(const point& q, label seed, label maxSteps) const;
-public:
-    TypeName("porousCube");
-    porousCubeVoidFraction(const dictionary& dict, const fvMesh& mesh, const meshSearch& search);
-    void share(const point&, scalar, label, DynamicList<label>&, DynamicList<scalar>&) const;
-};
 
 } // namespace mcg
 } // namespace Foam
