@@ -1,6 +1,7 @@
 /* liggghts-mcg: refinement zone.  GPL-2.0-or-later, as LIGGGHTS.
 
-   fix ID group mcg/refine region R target l every N [pattern paper|touching] [orient axes|random] [seed S]
+   fix ID group mcg/refine region R target l every N [pattern paper|touching] [orient axes|random]
+                           [spin paper|rigid] [seed S]
 
    Every N steps, each full-size entity of the group inside region R with a factor above l is
    replaced by 8 entities of half its factor in the paper's sibling-free cubic pattern (or,
@@ -9,7 +10,11 @@
    inside its sphere and grown by fix mcg/factor. Repeats in later checks until the target is
    reached; never finer than the target. 'pattern touching' keeps the earlier pattern whose
    children touch each other (for comparison only). 'orient random' turns each parent's pattern
-   by a uniform random rotation, a function of (S, the parent's tag, the step). */
+   by a uniform random rotation, a function of (S, the parent's tag, the step).
+
+   At every re-neighbouring (entities move less than half the skin in between) the zone also
+   looks for entities that left it above its target since the last one (entered after a pass
+   and out again before the next): the count is its vector's second element. */
 #ifdef FIX_CLASS
 
 FixStyle(mcg/refine,FixMcgRefine)
@@ -27,6 +32,10 @@ class FixMcgRefine : public FixMcgZone {
  public:
   FixMcgRefine(class LAMMPS *, int, char **);
   double max_rad(int) { return 0.0; }  // children are smaller than their parent
+  int setmask();
+  void pre_neighbor();
+  double compute_vector(int);  // 1: refinements so far, 2: entities that left it unrefined
+  void post_run();
 
  protected:
   bool wants(int i) const;
@@ -40,6 +49,10 @@ class FixMcgRefine : public FixMcgZone {
   bool random_;    // orient random: each pattern turned by its own uniform rotation
   bool rigid_;     // spin rigid: the children move as the parent's rigid body (split_spin.h)
   unsigned long long seed_;
+  // tags of the group's entities seen inside the zone above the target at the last
+  // re-neighbouring (all ranks hold the same list): those out of it at the next one, still
+  // above the target, left it unrefined
+  std::vector<int> inside_above_;
 };
 
 }  // namespace LAMMPS_NS

@@ -30,7 +30,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixMcgZone::FixMcgZone(LAMMPS *lmp, int narg, char **arg, bool zone_keywords) :
-  Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0),
+  Fix(lmp, narg, arg), factor_(NULL), region_(NULL), region_id_(NULL), target_(0.0), every_(0), ndone_(0), nleft_(0),
   levels_checked_(-1), iarg_(3), t_zone_(0.0), t_run_start_(0.0), ndone_run_(0)
 {
   const LIGGGHTS_MCG::FixArgs a(error, this, narg, arg);
@@ -225,16 +225,17 @@ double FixMcgZone::compute_scalar() { return (double)ndone_; }
 void FixMcgZone::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double buf[2] = {1.0, (double)ndone_};
-  int n = 2 * sizeof(double);
+  double buf[3] = {2.0, (double)ndone_, (double)nleft_};
+  int n = 3 * sizeof(double);
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(buf, sizeof(double), 2, fp);
+  fwrite(buf, sizeof(double), 3, fp);
 }
 
 void FixMcgZone::restart(char *buf)
 {
   const double *d = (const double *)buf;
   if ((int)d[0] >= 1) ndone_ = (bigint)d[1];
+  if ((int)d[0] >= 2) nleft_ = (bigint)d[2];
 }
 
 double FixMcgZone::max_rad(int type)

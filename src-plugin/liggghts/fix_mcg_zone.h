@@ -71,6 +71,7 @@ class FixMcgZone : public Fix {
   double target_;
   int every_;
   bigint ndone_;        // operations so far (global)
+  bigint nleft_;        // mcg/refine: entities that left the zone above its target (global)
   int levels_checked_;  // version of the factor levels already checked
   int iarg_;            // first argument after 'every N' (for the subclasses' keywords)
   double t_zone_, t_run_start_;  // wall time in this zone's passes; at the run's start

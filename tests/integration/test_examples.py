@@ -149,6 +149,9 @@ class ConicalHopper(unittest.TestCase):
         tube = [a for a in atoms if a["z"] < 0.01]
         self.assertGreater(len(tube), 10)
         self.assertEqual(set(a["f_cgFactor"] for a in tube), {2.0}, "a coarse grain in the orifice tube")
+        # and no entity left either zone above its target over the whole discharge
+        for ref in ("ref1", "ref2"):
+            self.assertIn("mcg/refine %s: 0 entities left the zone above its target so far" % ref, text)
         # mass balance: the mass at the opening = the mass left (every entity has its full
         # mass l^3 m_p, shrunk or not) + the mass counted through the outlet. An entity that
         # has crossed the outlet plane is counted at once and deleted at the next neighbour

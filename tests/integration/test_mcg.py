@@ -722,6 +722,34 @@ run 15000
 COUNTERS = 'print "MCG {tag} $(f_fine) $(f_cg[10])"\n'
 
 
+class LeftUnrefined(unittest.TestCase):
+    """fix mcg/refine counts the entities that left it above its target (its vector's second
+    element, and the run-end line). Break caught: the look after each exchange removed (the
+    crossing grain is not counted)."""
+
+    def crossing(self, every):
+        # a grain of factor 2 at 1 m/s, no gravity, through a zone 2 mm thick (x in [8, 10]
+        # mm) that it crosses in 667 steps; the lists are rebuilt every 50 steps (half the
+        # skin of 0.3 mm at 3 um a step): some 13 looks while it is inside
+        s = base(lx=0.03, ly=0.02, lz=0.02, boundary="f f f", gravity=False, floor=False)
+        s += single(1, 0.004, 0.01, 0.01, 2 * DP, vx=1.0)
+        s += """region z block 0.008 0.010 INF INF INF INF units box
+fix ref all mcg/refine region z target 1 every %d
+run 6000
+run 0 post no
+print "MCG left $(f_ref[1]) $(f_ref[2])"
+""" % every
+        _, out = H.run(s)
+        return H.marked(out, "left"), out
+
+    def test_grain_crossing_between_passes(self):
+        (nref, nleft), out = self.crossing(100000)  # no pass while it crosses
+        self.assertEqual((nref, nleft), (0.0, 1.0))
+        self.assertIn("mcg/refine ref: 1 entities left the zone above its target so far", out)
+        (nref, nleft), _ = self.crossing(10)  # refined on its way in: nothing leaves
+        self.assertEqual((nref, nleft), (1.0, 0.0))
+
+
 class Restart(unittest.TestCase):
     def test_restart_keeps_shrunk_state_and_statistics(self):
         s = base(lz=0.03) + fill(0.002, 0.3, 0.001, 0.029)
