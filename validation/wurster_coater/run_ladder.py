@@ -13,8 +13,9 @@ started again.
 
 On a fresh checkout, where runs/ is not kept: `pack` writes
 <size>/runs/<name>.tar.xz, committed, for every run folder: for a finished run the files its
-analysis reads (series, residence dumps, the last snapshot, the solver log, run.json); for an
-unfinished one in addition its case and its latest checkpoint (OpenFOAM fields + LIGGGHTS
+analysis reads (run.json, the series, the residence dump, the solver log's lines the analysis
+parses, and for the main `small` rungs the last snapshot: under 1 MB a run); for an unfinished
+one its files as they are, its case and its latest checkpoint (OpenFOAM fields + LIGGGHTS
 restart), from which `run` continues it. `run` and `collect` unpack an archive whose run
 folder is missing.
 
@@ -336,6 +337,23 @@ LOGS = ("log.mcgDEMFoam", "log.liggghts", "continuations.txt", "geometry.txt")
 ABS_PREFIX = re.compile(rb"(?<![\w.])/[^\s\"']*?/(?=(?:validation|build|scripts|examples|src-plugin)/)")
 
 
+# the solver log's lines the analysis parses (mcgtools/wurster.py: time steps, solver times,
+# time shares; adopt: End) and the loop times and coupling parts of the cost table
+LOG_KEEP = re.compile(rb"^(Time = [\d.e+-]+\s*$|End$)|ExecutionTime = |time shares|Loop time of|coupling's parts")
+
+
+def keep_log_lines(data):
+    """the banner (up to its first '// * * *' line) and the lines of LOG_KEEP"""
+    out, banner = [], True
+    for line in data.splitlines(True):
+        if banner:
+            out.append(line)
+            banner = not line.startswith(b"// * * *")
+        elif LOG_KEEP.search(line.rstrip(b"\n")):
+            out.append(line)
+    return b"".join(out)
+
+
 def pack(a):
     """archive each run folder of this size (--only: these; see the module's doc); of a running
     job the latest checkpoint at least a minute old"""
@@ -348,13 +366,20 @@ def pack(a):
         d = os.path.join(run_root(a.size), v.name)
         if not os.path.isdir(d) or (a.only and v.name not in a.only):
             continue
+        finished = os.path.exists(os.path.join(d, "run.json"))
+        # a finished run keeps what the analysis reads (run.json, wurster.txt, count2.txt, the
+        # residence dump, the solver log's lines of LOG_KEEP; the last snapshot for the main
+        # small rungs' snapshots.png); one still running what it needs to go on
         names = ["run.json", "continuations.txt", "wurster.txt", "count2.txt", "geometry.txt", "log.mcgDEMFoam", "log.liggghts"]
+        if finished:
+            names = ["run.json", "wurster.txt", "count2.txt", "log.mcgDEMFoam"]
         files = [n for n in names if os.path.exists(os.path.join(d, n))]
         files += [os.path.basename(f) for f in glob.glob(os.path.join(d, "res.*.dump"))]
         snaps = sorted(glob.glob(os.path.join(d, "snap.*.dump")), key=lambda f: int(re.findall(r"(\d+)", f)[-1]))
-        files += [os.path.basename(f) for f in snaps[-1:]]
+        if not finished or (a.size == "small" and getattr(v, "group", None) == "main"):
+            files += [os.path.basename(f) for f in snaps[-1:]]
         state = "finished"
-        if not os.path.exists(os.path.join(d, "run.json")):
+        if not finished:
             found = RW.latest_checkpoint(d, RW.case_tsettle(d), older_than=60)
             if found is None:
                 print("pack: %s has no checkpoint yet" % v.name)
@@ -370,6 +395,8 @@ def pack(a):
                 path = os.path.join(d, f)
                 if f in LOGS:  # the logs name this checkout's absolute paths: keep them relative
                     data = ABS_PREFIX.sub(b"", open(path, "rb").read())
+                    if finished and f == "log.mcgDEMFoam":
+                        data = keep_log_lines(data)
                     info = tf.gettarinfo(path, arcname=os.path.join(v.name, f))
                     info.size = len(data)
                     tf.addfile(info, io.BytesIO(data))
