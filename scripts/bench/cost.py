@@ -22,8 +22,10 @@ The cost of a run is CPU seconds per simulated second: ranks x LIGGGHTS' loop ti
 dt); the set-up (reading the restart, the first neighbour build) is not in it. t_n is a
 variant's median cost over the reference's median; its spread is the range of the per-
 repetition ratios. per_entity = t_n / (mean entities / reference's x reference's dt / dt):
-1 when a variant costs the same per entity and step as the reference. Prints a table and the
-machine; --csv writes one row per variant.
+1 when a variant costs the same per entity and step as the reference; a second table splits
+it over LIGGGHTS' loop-time sections (Pair, Neigh, Comm, Outpt, Other: the fixes are in
+Other), beside the neighbours per entity and the neighbour builds per 1000 steps. Prints the
+tables and the machine; --csv writes one row per variant.
 """
 import argparse
 import concurrent.futures
@@ -45,6 +47,19 @@ from mcgtools.mpi import mpi_launcher  # noqa: E402
 from mcgtools.revision import git_revision, machine  # noqa: E402
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+SECTION = re.compile(r"^(Pair|Neigh|Comm|Outpt|Other)\s+time \(%\) = [0-9.eE+-]+ \(([0-9.eE+-]+)\)")
+SECTIONS = ("Pair", "Neigh", "Comm", "Outpt", "Other")  # LIGGGHTS' loop-time breakdown (fixes in Other)
+
+
+def breakdown(out):
+    """of the last run in a LIGGGHTS output: each section's share of the loop time, the
+    neighbours per atom and the neighbour list builds"""
+    last = out[out.rfind("Loop time of"):]
+    shares = dict((m.group(1), float(m.group(2)) / 100.0) for m in map(SECTION.match, last.splitlines()) if m)
+    neighs = re.search(r"Ave neighs/atom = ([0-9.eE+-]+)", last)
+    builds = re.search(r"Neighbor list builds = (\d+)", last)
+    return dict(shares=shares, neighs=float(neighs.group(1)) if neighs else float("nan"),
+                builds=int(builds.group(1)) if builds else -1)
 
 
 def restart_step(path):
@@ -93,7 +108,7 @@ def one_run(spec_dir, example, v, window, core, keep):
     if steps != window:
         raise RuntimeError("%s ran %d steps, not the window's %d" % (v["name"], steps, window))
     return dict(cost=procs * loop / (steps * dt), loop=loop, steps=steps,
-                atoms=0.5 * (atoms + (first_atoms if first_atoms is not None else atoms)), dt=dt)
+                atoms=0.5 * (atoms + (first_atoms if first_atoms is not None else atoms)), dt=dt, **breakdown(out))
 
 
 def main():
@@ -161,6 +176,26 @@ def main():
         print("%-22s %12s %10s %8s - %-8s %10s %12s %10s" % (x["variant"], x["cost_cpu_s_per_sim_s"], x["t_n"],
                                                           x["t_n_min"], x["t_n_max"], x["entities"],
                                                           x["entity_step_ratio"], x["per_entity"]))
+    # where the cost per entity and step goes: each section's CPU time per entity and step
+    # over the reference's whole (the sections of a variant sum to its per_entity), with the
+    # neighbours per entity and the neighbour builds per 1000 steps (deterministic: no timing)
+    def per_entity_step(x, sec=None):
+        share = 1.0 if sec is None else x["shares"].get(sec, 0.0)
+        return x["cost"] * x["dt"] / x["atoms"] * share
+    tref = statistics.median(per_entity_step(x) for x in rc)
+    print("\nper entity and step, over the reference's total: " + " ".join("%7s" % sct for sct in SECTIONS)
+          + "   neighs/entity  builds/1000 steps")
+    for v in variants:
+        rs = results[v["name"]]
+        parts = [statistics.median(per_entity_step(x, sct) for x in rs) / tref for sct in SECTIONS]
+        print("%-47s " % v["name"] + " ".join("%7.3f" % q for q in parts)
+              + "   %13.2f  %17.1f" % (statistics.median(x["neighs"] for x in rs),
+                                        1000.0 * statistics.median(x["builds"] for x in rs) / rs[0]["steps"]))
+        row = next(r for r in rows if r["variant"] == v["name"])
+        for sct, q in zip(SECTIONS, parts):
+            row["per_entity_" + sct.lower()] = "%.3g" % q
+        row["neighs_per_entity"] = "%.3g" % statistics.median(x["neighs"] for x in rs)
+        row["builds_per_1000_steps"] = "%.3g" % (1000.0 * statistics.median(x["builds"] for x in rs) / rs[0]["steps"])
     if a.csv:
         with open(a.csv, "w", newline="") as f:
             f.write("# command: scripts/bench/cost.py %s --reps %d --jobs %d --window %d\n"
