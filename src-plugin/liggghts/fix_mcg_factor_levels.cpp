@@ -37,8 +37,9 @@ void FixMcgFactor::refresh(bool setup)
   bool bad = false;
   char msg[400] = "";
   std::vector<double> unknown;
+  // the box's widest side: a grain may be squeezed into a narrower gap, none is wider than all
   const double box_extent =
-      std::min(domain->xprd, std::min(domain->yprd, domain->dimension == 3 ? domain->zprd : domain->yprd));
+      std::max(domain->xprd, std::max(domain->yprd, domain->dimension == 3 ? domain->zprd : domain->yprd));
   for (int i = 0; i < nlocal; ++i) {
     if (l[i] <= 0.0) {
       double f = 2.0 * radius[i] / dp_[type[i]];
@@ -52,12 +53,12 @@ void FixMcgFactor::refresh(bool setup)
         continue;
       }
       if (2.0 * radius[i] > box_extent) {
-        // no grain spans the box: a diameter never set (create_atoms makes grains of 1 m) would
+        // no grain is wider than the box: a diameter never set (create_atoms makes grains of 1 m) would
         // otherwise become a huge factor level and overflow the neighbour lists
         if (!bad)
           snprintf(msg, sizeof msg,
                    "Fix mcg/factor: atom %d of type %d has diameter %g m (factor %g), larger than the box "
-                   "(%g m across its narrowest side). Was its diameter set? create_atoms makes grains of 1 m: "
+                   "(%g m across its widest side). Was its diameter set? create_atoms makes grains of 1 m: "
                    "follow it with 'set ... diameter'.", (int)atom->tag[i], type[i], 2.0 * radius[i], f,
                    box_extent);
         bad = true;
