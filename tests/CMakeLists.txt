@@ -14,7 +14,7 @@ include(GoogleTest)
 gtest_discover_tests(mcg_unit_tests PROPERTIES LABELS unit)
 
 # Python tests: one CTest test per unittest class of each <dir>/test_<module>.py, named
-# <module>.<class in snake_case> (test_mcg.py's RefineDenseBed: mcg.refine_dense_bed), run in
+# <module>.<class in snake_case> (test_refine.py's RefineDenseBed: refine.refine_dense_bed), run in
 # <dir> against the built binaries; a new class or module needs no line here
 set(MCG_PY_ENV "PYTHONPATH=${MCG_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
 function(mcg_python_tests dir env label timeout)
@@ -50,7 +50,7 @@ set_tests_properties(scripts.progress scripts.mcgtools PROPERTIES LABELS unit
 set_tests_properties(scripts.progress PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
 
 # the longest DEM tests first (seconds on one core; see the CFD tests below)
-set_tests_properties(mcg.refine_dense_bed PROPERTIES COST 400)
+set_tests_properties(refine.refine_dense_bed PROPERTIES COST 400)
 set_tests_properties(examples.conical_hopper PROPERTIES COST 300)
 set_tests_properties(examples.rectangular_hopper PROPERTIES COST 200)
 
@@ -58,8 +58,8 @@ set_tests_properties(examples.rectangular_hopper PROPERTIES COST 200)
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
 set_tests_properties(balance.gas balance.discharge factor.factor liggghts_fixes.neighbor_multi
-                     mcg.restart_discharge fuzz.fuzz adapt.adapt transitions.growth_never_outgrows_its_lists PROPERTIES PROCESSORS 2)
-set_tests_properties(mcg.pairing mcg.conservation PROPERTIES PROCESSORS 3)
+                     restart.restart_discharge fuzz.fuzz adapt.adapt growth.growth_never_outgrows_its_lists PROPERTIES PROCESSORS 2)
+set_tests_properties(coarsen.pairing conservation.conservation PROPERTIES PROCESSORS 3)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)
 if(MCG_HAVE_CFD)

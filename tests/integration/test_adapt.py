@@ -6,7 +6,7 @@ import unittest
 
 from mcgtools import stl
 import mcg_harness as H
-from test_mcg import LEVELS, STATE, base, levels_of, single, state
+from mcg_scenes import LEVELS, STATE, base, levels_of, single, state
 
 # the constriction: the square [0.004, 0.008]^2 at z = 0.005 (width 4 mm); the ladder 4 2 1,
 # refine where N = (s + w) / (l d_p) < 15, coarsen where N > 40 (d_p = 1 mm)

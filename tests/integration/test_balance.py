@@ -3,7 +3,7 @@ stay exact, and the physics is that of the unbalanced run."""
 import unittest
 
 import mcg_harness as H
-from test_mcg import base, fill, floor_stl
+from mcg_scenes import base, fill, floor_stl
 
 LINE = "fix mcg/balance"
 

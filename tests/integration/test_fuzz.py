@@ -48,7 +48,7 @@ What each scene asserts:
   plus growth's work (f_cg[10]), plus what the level changes added (the audit, f_cg[11], [12],
   [14], [15], [17], and g f_cg[20], the potential energy of a coarsening's placement at one
   partner's place), plus the potential energy given up since, within 1 % of the largest such
-  budget (test_mcg.assert_energy_budget); break caught: energy put in that neither growth's work
+  budget (mcg_scenes.assert_energy_budget); break caught: energy put in that neither growth's work
   nor the audit accounts for (the audit dropped, a child born overlapping a stranger);
 - every entity's mass is the regular mass rho pi/6 (l dp)^3 of its factor (relative 1e-9);
 - overlaps: each contact, sampled every 5 steps, below 0.2 of the smaller current diameter of
@@ -82,7 +82,7 @@ import unittest
 from mcgtools.revision import git_revision, machine
 
 import mcg_harness as H
-from test_mcg import BUDGET, DP, G, KN, RHO, base, floor_stl, single
+from mcg_scenes import BUDGET, DP, G, KN, RHO, base, floor_stl, single
 
 DEFAULT_SEED = 20240
 DEFAULT_SCENES = 30
@@ -94,7 +94,7 @@ BED_MAX = 300                      # most entities at the start
 DT_FRACTION = 0.05                 # dt <= this x the shortest collision time of the ladder
 DASHPOT_MAX = 0.5                  # gamma dt / m_eff of every level pair (unstable at 2)
 SAMPLE = 5                         # per-contact overlaps every SAMPLE steps
-ENERGY_TOL = 0.01                  # kinetic energy above its budget / the largest budget (test_mcg)
+ENERGY_TOL = 0.01                  # kinetic energy above its budget / the largest budget (mcg_scenes)
 OVERLAP_MAX = 0.2                  # largest overlap / smaller diameter of the contact, up to
 V_SANE = 2.0                       # this largest entity speed [m/s]; beyond, the bound grows with it
 REL = 1e-12                        # round-off bound of mass and momentum
@@ -712,7 +712,7 @@ def check(p, out, wd):
                         "coarsenings, growth work, mass, audit): %s -> %s" % (mid, resumed))
     # energy: the kinetic energy (translation and rotation) at every sample at most the start's
     # plus growth's work, what the level changes added and the potential energy given up since
-    # (test_mcg.assert_energy_budget, here with the counters taken from the start)
+    # (mcg_scenes.assert_energy_budget, here with the counters taken from the start)
     e = H.marked(out, "e0")
     e0, pe0, base0 = e[0], e[1], e[2:]
     worst, top, at = -1e300, e0, None

@@ -7,7 +7,7 @@ import unittest
 from mcgtools import stl
 
 import mcg_harness as H
-import test_mcg as M
+import mcg_scenes as M
 
 # one factor-2 grain (atom 1) refined into 8 children in the left half; two primaries (atoms
 # 2 and 3, atom 3 twice as dense: twice the mass) bundled into one grain in the right half

@@ -27,7 +27,7 @@ import sys
 import unittest
 
 import mcg_harness as H
-from test_mcg import DP, RHO, base
+from mcg_scenes import DP, RHO, base
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE = os.path.join(HERE, "regression_trajectory.csv")
