@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The children's spin at birth, compared on both hoppers (spin_at_birth.csv).
 
-  validation/spin_at_birth.py --run [--hopper rectangular|conical] [--seeds N] [--bin B]
+  validation/spin_at_birth.py --run [--hopper rectangular|conical] [--seeds N] [--rules R ...] [--bin B]
                                    (the runs: rectangular 3 rules x 3 seeds, conical 3 x 2)
   validation/spin_at_birth.py                   (collects them into spin_at_birth.csv)
 
@@ -81,6 +81,8 @@ def run(args):
             continue
         case = ladder(case_dir)
         for rule in RULES:
+            if args.rules and rule[0] not in args.rules:
+                continue
             v = variant(case, rule[col])
             a = types.SimpleNamespace(bin=args.bin, np=1, tend=case.tend, var=[], seeds=args.seeds,
                                       progress_tag="spin %s, %s" % (rule[0], case_dir))
@@ -129,6 +131,7 @@ def main():
     ap.add_argument("--run", action="store_true", help="run what has not finished, then collect")
     ap.add_argument("--hopper", choices=("rectangular", "conical"), help="--run: only this hopper's runs")
     ap.add_argument("--seeds", type=int, metavar="N", help="--run: only the first N seeds of each rule")
+    ap.add_argument("--rules", nargs="*", choices=[r[0] for r in RULES], help="--run: only these rules")
     root = os.path.dirname(HERE)
     ap.add_argument("--bin", default=os.environ.get("LIGGGHTS_BIN", os.path.join(root, "build", "liggghts")))
     args = ap.parse_args()
