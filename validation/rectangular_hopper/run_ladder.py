@@ -92,6 +92,10 @@ VARIANTS = [
         seeds=SEEDS, grule="relax", grate="0.0003", gevery="30", gspin="omega"),
     mcg("mcg421_spin_rigid", 0.02, 0.01, False, label="defaults, spin rigid", seeds=SEEDS, grule="relax",
         grate="0.0003", gevery="30", spin="rigid"),
+    # the same defaults with the zones there while the hopper fills and settles: the bed opens
+    # refined and grown (no opening transient of a bed refined in place)
+    mcg("mcg421_zs_defaults", 0.02, 0.01, False, label="defaults, zones while settling", seeds=SEEDS, grule="relax",
+        grate="0.0003", gevery="30", zsettle="1"),
     mcg("mcg421_rate03_z200", 0.02, 0.01, False, label="relax, cap 0.1%, rate 0.03%, zone passes every 200",
         seeds=SEEDS, grule="relax", grate="0.0003", zevery="200"),
     mcg("mcg421_thr15_rate03_z200", 0.02, 0.01, False, thr="0.015", label="relax, cap 1.5%, rate 0.03%, zone passes every 200",
