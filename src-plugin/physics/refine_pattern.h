@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tolerances.h"
 
 namespace mcg {
@@ -137,34 +139,32 @@ inline std::uint64_t mix64(std::uint64_t z)
 /* a uniform number in [0, 1) from a hash */
 inline double unit_of(std::uint64_t h) { return (double)(h >> 11) * (1.0 / 9007199254740992.0); }
 
-/* a rotation matrix (row-major) uniformly distributed over SO(3), from three uniforms in
-   [0, 1) (Shoemake's unit quaternion) */
-inline std::array<double, 9> uniform_rotation(double u1, double u2, double u3)
+/* a rotation uniformly distributed over SO(3), from three uniforms in [0, 1) (Shoemake's unit
+   quaternion) */
+inline Eigen::Matrix3d uniform_rotation(double u1, double u2, double u3)
 {
   const double TWO_PI = 6.283185307179586;
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-  const double x = a * std::sin(TWO_PI * u2), y = a * std::cos(TWO_PI * u2);
-  const double z = b * std::sin(TWO_PI * u3), w = b * std::cos(TWO_PI * u3);
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - z * w),     2 * (x * z + y * w),
-          2 * (x * y + z * w),     1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-          2 * (x * z - y * w),     2 * (y * z + x * w),     1 - 2 * (x * x + y * y)};
+  return Eigen::Quaterniond(b * std::cos(TWO_PI * u3), a * std::sin(TWO_PI * u2), a * std::cos(TWO_PI * u2),
+                            b * std::sin(TWO_PI * u3))
+      .toRotationMatrix();
 }
 
 /* the rotation for one refinement: a function of (seed, the parent's tag, the step) only,
    so that a run gives the same children on any number of ranks */
-inline std::array<double, 9> pattern_rotation(std::uint64_t seed, std::uint64_t tag, std::uint64_t step)
+inline Eigen::Matrix3d pattern_rotation(std::uint64_t seed, std::uint64_t tag, std::uint64_t step)
 {
   const std::uint64_t h0 = mix64(mix64(mix64(seed) ^ tag) ^ step);
   const std::uint64_t h1 = mix64(h0), h2 = mix64(h1);
   return uniform_rotation(unit_of(h0), unit_of(h1), unit_of(h2));
 }
 
-/* the pattern's offsets turned by a rotation matrix */
-inline void rotate_pattern(RefinePattern &p, const std::array<double, 9> &m)
+/* the pattern's offsets turned by a rotation */
+inline void rotate_pattern(RefinePattern &p, const Eigen::Matrix3d &m)
 {
   for (auto &q : p.pos) {
-    const std::array<double, 3> o = q;
-    for (int i = 0; i < 3; ++i) q[i] = m[3 * i] * o[0] + m[3 * i + 1] * o[1] + m[3 * i + 2] * o[2];
+    const Eigen::Vector3d o = m * Eigen::Vector3d(q[0], q[1], q[2]);
+    q = {o[0], o[1], o[2]};
   }
 }
 

@@ -87,18 +87,19 @@ TEST(Refine, TurnedPatternKeepsEverythingAndHasNoPreferredDirection)
   double mean[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
   const int n = 20000;
   for (int t = 0; t < n; ++t) {
-    const std::array<double, 9> m = pattern_rotation(5489, 1000 + t, 77);
+    const Eigen::Matrix3d m = pattern_rotation(5489, 1000 + t, 77);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         double dot = 0;
-        for (int k = 0; k < 3; ++k) dot += m[3 * i + k] * m[3 * j + k];
+        for (int k = 0; k < 3; ++k) dot += m(i, k) * m(j, k);
         ASSERT_NEAR(dot, i == j ? 1.0 : 0.0, 1e-14);
       }
-    const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+    const double det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                       m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
     ASSERT_NEAR(det, 1.0, 1e-14);
     for (int i = 0; i < 3; ++i) {  // where the pattern's x axis goes
-      mean[i] += m[3 * i] / n;
-      sq[i] += m[3 * i] * m[3 * i] / n;
+      mean[i] += m(i, 0) / n;
+      sq[i] += m(i, 0) * m(i, 0) / n;
     }
     if (t < 200)
       for (double l : {2.0, std::cbrt(2.0), std::cbrt(4.0)}) {
@@ -112,10 +113,10 @@ TEST(Refine, TurnedPatternKeepsEverythingAndHasNoPreferredDirection)
     EXPECT_NEAR(mean[i], 0.0, 0.02);
     EXPECT_NEAR(sq[i], 1.0 / 3.0, 0.01);
   }
-  EXPECT_EQ(pattern_rotation(1, 2, 3), pattern_rotation(1, 2, 3));
-  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 3, 3));
-  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(2, 2, 3));
-  EXPECT_NE(pattern_rotation(1, 2, 3), pattern_rotation(1, 2, 4));
+  EXPECT_TRUE(pattern_rotation(1, 2, 3) == pattern_rotation(1, 2, 3));
+  EXPECT_TRUE(pattern_rotation(1, 2, 3) != pattern_rotation(1, 3, 3));
+  EXPECT_TRUE(pattern_rotation(1, 2, 3) != pattern_rotation(2, 2, 3));
+  EXPECT_TRUE(pattern_rotation(1, 2, 3) != pattern_rotation(1, 2, 4));
 }
 
 /* the children's angular momentum about the parent's centre (orbital + spin) and kinetic energy
