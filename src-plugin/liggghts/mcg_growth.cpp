@@ -66,8 +66,8 @@ void Growth::Settings::finish(const FixArgs &a)
 }
 
 Growth::Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s) :
-  Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), slack_(0.0), near_ok_(false), walls_dirty_(true),
-  max_overlap_ratio_(0.0), work_(0.0), t_(0.0), t_collect_(0.0), last_eval_(-1)
+  Pointers(lmp), factor_(factor), s_(s), ngrow_global_(0), slack_(0.0), near_taken_(false), walls_dirty_(true),
+  max_overlap_ratio_(0.0), work_(0.0), seconds_(0.0), collect_seconds_(0.0), last_look_(-1)
 {}
 
 void Growth::init()
@@ -102,8 +102,8 @@ void Growth::inflate()
   }
   built_ = true;
   const double dt = MPI_Wtime() - t0;
-  t_ += dt;
-  t_collect_ += dt;
+  seconds_ += dt;
+  collect_seconds_ += dt;
 }
 
 bool Growth::restore()
@@ -115,8 +115,8 @@ bool Growth::restore()
   for (const std::pair<int, double> &p : inflated_) radius[p.first] = p.second;
   inflated_.clear();
   const double dt = MPI_Wtime() - t0;
-  t_ += dt;
-  t_collect_ += dt;
+  seconds_ += dt;
+  collect_seconds_ += dt;
   return true;
 }
 
@@ -142,57 +142,57 @@ void Growth::collect()
   const double *const radius = atom->radius;
   // the growers held at their last look, by the IDs of grower and neighbour (the build has
   // renumbered the atoms): each is tried against the same neighbour first at its next look
-  carry_.clear();
-  for (size_t k = 0; k < held_.size(); ++k)
-    if (held_[k] >= 0) carry_.push_back(held_tags_[k]);
-  held_.clear();
-  grow_.clear();
+  holder_tags_before_.clear();
+  for (size_t k = 0; k < holder_.size(); ++k)
+    if (holder_[k] >= 0) holder_tags_before_.push_back(holder_tags_[k]);
+  holder_.clear();
+  growers_.clear();
   for (int i = 0; i < nlocal; ++i)
-    if (radius[i] < factor_->regular_radius(i) * SHRUNK) grow_.push_back(i);
-  bigint mine = grow_.size();
+    if (radius[i] < factor_->regular_radius(i) * SHRUNK) growers_.push_back(i);
+  bigint mine = growers_.size();
   MPI_Allreduce(&mine, &ngrow_global_, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  const size_t ng = grow_.size();
-  tri_.assign(ng, std::vector<TriRef>());
+  const size_t ng = growers_.size();
+  mesh_tris_.assign(ng, std::vector<TriRef>());
   walls_dirty_ = true;
   max_overlap_ratio_ = 0.0;
-  near_ok_ = false;
+  near_taken_ = false;
   near_start_.assign(ng + 1, 0);
   near_.clear();
   if (ng > 0) {  // nothing more where nothing grows
-    slot_.assign(nlocal + atom->nghost, -1);  // a ghost is never a grower here
+    grower_slot_.assign(nlocal + atom->nghost, -1);  // a ghost is never a grower here
     // regular radii of all local and ghost atoms (they change only with a level, which
     // re-neighbours): a look reads them for every neighbour
     const int nall = nlocal + atom->nghost;
-    rreg_.resize(nall);
-    for (int j = 0; j < nall; ++j) rreg_[j] = factor_->regular_radius(j);
+    regular_radius_.resize(nall);
+    for (int j = 0; j < nall; ++j) regular_radius_[j] = factor_->regular_radius(j);
     contact_keys();
     // per grower, what its looks read until the next build: its own contact's stiffness and
     // (relax) its growth per step in contact, from the relaxation time of a same-level
     // partner of its mass (levels, masses and the time step change only with a build)
-    held_.assign(ng, -1);  // atom indices: valid until the next build
-    held_tags_.resize(ng);
-    kii_.resize(ng);
-    rate1_.resize(ng);
+    holder_.assign(ng, -1);  // atom indices: valid until the next build
+    holder_tags_.resize(ng);
+    own_kn_.resize(ng);
+    relax_step_.resize(ng);
     const int *const type = atom->type;
     const int *const level = factor_->level();
     for (size_t k = 0; k < ng; ++k) {
-      const int i = grow_[k];
-      slot_[i] = (int)k;
-      kii_[k] = kn(type[i], type[i], level[i], level[i]);
-      const double tc = kii_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / kii_[k]) : 0.0;
-      rate1_[k] = mcg::relax_rate(s_.rate, rreg_[i], update->dt, tc);
+      const int i = growers_[k];
+      grower_slot_[i] = (int)k;
+      own_kn_[k] = kn(type[i], type[i], level[i], level[i]);
+      const double tc = own_kn_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / own_kn_[k]) : 0.0;
+      relax_step_[k] = mcg::relax_rate(s_.rate, regular_radius_[i], update->dt, tc);
     }
     // the held ones carried over: any image of the neighbour will do (a look stops at it only
     // while it holds the grower, and the whole look would then stop the grower too)
     if (atom->map_style) {
-      for (const std::pair<int, int> &p : carry_) {
+      for (const std::pair<int, int> &p : holder_tags_before_) {
         if (p.first <= 0 || p.first > atom->map_tag_max || p.second <= 0 || p.second > atom->map_tag_max) continue;
         const int i = atom->map(p.first);
-        if (i < 0 || i >= nlocal || slot_[i] < 0) continue;
+        if (i < 0 || i >= nlocal || grower_slot_[i] < 0) continue;
         const int j = atom->map(p.second);
         if (j < 0 || j == i) continue;
-        held_[slot_[i]] = j;
-        held_tags_[slot_[i]] = p;
+        holder_[grower_slot_[i]] = j;
+        holder_tags_[grower_slot_[i]] = p;
       }
     }
     // the near lists leave a quarter of the skin for motion: they hold until some atom has
@@ -202,8 +202,8 @@ void Growth::collect()
     select_near();
   }
   const double dt_collect = MPI_Wtime() - t0;
-  t_ += dt_collect;
-  t_collect_ += dt_collect;
+  seconds_ += dt_collect;
+  collect_seconds_ += dt_collect;
 }
 
 /* where the pair model's table keeps each contact's stiffness: a row per grower, a column per
@@ -217,10 +217,10 @@ void Growth::contact_keys()
   const int nall = atom->nlocal + atom->nghost;
   const int *const type = atom->type;
   const int *const level = factor_->level();
-  kcol_.resize(nall);
-  for (int j = 0; j < nall; ++j) kcol_[j] = t->column(type[j], level[j]);
-  krow_.resize(grow_.size());
-  for (size_t k = 0; k < grow_.size(); ++k) krow_[k] = t->row(type[grow_[k]], level[grow_[k]]);
+  table_col_.resize(nall);
+  for (int j = 0; j < nall; ++j) table_col_[j] = t->column(type[j], level[j]);
+  table_row_.resize(growers_.size());
+  for (size_t k = 0; k < growers_.size(); ++k) table_row_[k] = t->row(type[growers_[k]], level[growers_[k]]);
   kversion_ = t->version();
 }
 
@@ -231,18 +231,18 @@ void Growth::contact_keys()
 void Growth::gather_pairs()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const size_t ng = grow_.size();
-  grower_.assign(nall, 0);
-  watched_.assign(nall, 0);
-  for (size_t k = 0; k < ng; ++k) grower_[grow_[k]] = watched_[grow_[k]] = 1;
+  const size_t ng = growers_.size();
+  is_local_grower_.assign(nall, 0);
+  is_watched_.assign(nall, 0);
+  for (size_t k = 0; k < ng; ++k) is_local_grower_[growers_[k]] = is_watched_[growers_[k]] = 1;
   // the pair's half list (newton off): each local pair once, local-ghost pairs on both ranks.
   // A pair (i, j) is grower i's and, where j is a local grower too, j's; whether j is a
   // grower is a coin toss along a list: the pairs are written and counted without a branch
-  std::vector<std::pair<int, int> > &pairs = pairs_;  // (grower slot, neighbour); kept: no reallocation
+  std::vector<std::pair<int, int> > &pairs = pair_scratch_;  // (grower slot, neighbour); kept: no reallocation
   size_t n = 0;
-  const int *const slot = slot_.data();
-  const char *const grower = grower_.data();
-  char *const watched = watched_.data();
+  const int *const slot = grower_slot_.data();
+  const char *const grower = is_local_grower_.data();
+  char *const watched = is_watched_.data();
   NeighList *list = force->pair->list;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -271,18 +271,18 @@ void Growth::gather_pairs()
       watched[i] |= any;
     }
   }
-  watch_.clear();
+  watched_.clear();
   for (int j = 0; j < nall; ++j)
-    if (watched[j]) watch_.push_back(j);
-  // (pairs_ keeps its length between builds: the first n entries are this one's)
+    if (watched[j]) watched_.push_back(j);
+  // (pair_scratch_ keeps its length between builds: the first n entries are this one's)
   pair_start_.assign(ng + 1, 0);
   for (size_t q = 0; q < n; ++q) ++pair_start_[pairs[q].first + 1];
   for (size_t k = 0; k < ng; ++k) pair_start_[k + 1] += pair_start_[k];
   pair_nb_.resize(n);
-  fill_.assign(pair_start_.begin(), pair_start_.end() - 1);
-  for (size_t q = 0; q < n; ++q) pair_nb_[fill_[pairs[q].first]++] = pairs[q].second;
-  xnear_.resize(4 * (size_t)nall);
-  growing_.resize(nall);
+  fill_scratch_.assign(pair_start_.begin(), pair_start_.end() - 1);
+  for (size_t q = 0; q < n; ++q) pair_nb_[fill_scratch_[pairs[q].first]++] = pairs[q].second;
+  x_at_near_.resize(4 * (size_t)nall);
+  is_shrunk_.resize(nall);
   grower_reach_.resize(2 * (size_t)nall);
 }
 
@@ -294,35 +294,35 @@ void Growth::select_near()
 {
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
   const double *const radius = atom->radius;
-  const size_t ng = grow_.size();
+  const size_t ng = growers_.size();
   // per watched atom, side by side: its position (held for near_valid) and the part of the near
   // reach it brings as a neighbour, max(r_j, r_reg_j) + slack; a byte for "grows" (its
   // grower's part of the reach is then 2 r_reg - r instead of r_reg)
-  for (const int j : watch_) {
-    double *const p = &xnear_[4 * (size_t)j];
+  for (const int j : watched_) {
+    double *const p = &x_at_near_[4 * (size_t)j];
     p[0] = xs[3 * j];
     p[1] = xs[3 * j + 1];
     p[2] = xs[3 * j + 2];
-    p[3] = mcg::near_reach_neighbour(radius[j], rreg_[j], slack_);
-    growing_[j] = radius[j] < rreg_[j] * SHRUNK;
+    p[3] = mcg::near_reach_neighbour(radius[j], regular_radius_[j], slack_);
+    is_shrunk_[j] = radius[j] < regular_radius_[j] * SHRUNK;
   }
   // per local grower, its part of the near reach as j is still or grows (near_reach_grower)
   for (size_t k = 0; k < ng; ++k) {
-    const int g = grow_[k];
-    grower_reach_[2 * g] = mcg::near_reach_grower(radius[g], rreg_[g], false);
-    grower_reach_[2 * g + 1] = mcg::near_reach_grower(radius[g], rreg_[g], true);
+    const int g = growers_[k];
+    grower_reach_[2 * g] = mcg::near_reach_grower(radius[g], regular_radius_[g], false);
+    grower_reach_[2 * g + 1] = mcg::near_reach_grower(radius[g], regular_radius_[g], true);
   }
   // the near neighbours in the order of the growers' pair-list neighbours, written and counted
   // without a branch (whether j grows, and whether it is near, go either way along a list)
-  const double *const xn = xnear_.data();
-  const char *const growing = growing_.data();
+  const double *const xn = x_at_near_.data();
+  const char *const growing = is_shrunk_.data();
   const double *const greach = grower_reach_.data();
   near_start_.assign(ng + 1, 0);
   near_.resize(pair_nb_.size());
   int *const out = near_.data();
   int n = 0;
   for (size_t k = 0; k < ng; ++k) {
-    const int g = grow_[k];
+    const int g = growers_[k];
     const double *const pg = xn + 4 * g;
     const double xg0 = pg[0], xg1 = pg[1], xg2 = pg[2];
     const double *const reach_g = greach + 2 * g;
@@ -341,21 +341,21 @@ void Growth::select_near()
   // the primitive walls each grower may reach before the near lists are taken again: a plane's
   // or a cylinder's distance changes by at most the grower's displacement (< slack/2), and a
   // wall at h >= r_reg changes nothing in a look (GrowthLimit::wall, the work tally)
-  pwall_start_.assign(ng + 1, 0);
-  pwall_.clear();
+  wall_start_.assign(ng + 1, 0);
+  walls_in_reach_.clear();
   max_near_ = 0;
   for (size_t k = 0; k < ng; ++k) {
-    const int i = grow_[k];
+    const int i = growers_[k];
     double delta[3];
     for (size_t w = 0; w < primitive_walls_.size(); ++w) {
       const double h = primitive_walls_[w]->resolveContact(atom->x[i], radius[i], delta) + radius[i];
-      if (h < rreg_[i] + slack_) pwall_.push_back((int)w);
+      if (h < regular_radius_[i] + slack_) walls_in_reach_.push_back((int)w);
     }
-    pwall_start_[k + 1] = (int)pwall_.size();
+    wall_start_[k + 1] = (int)walls_in_reach_.size();
     max_near_ = std::max(max_near_, near_start_[k + 1] - near_start_[k]);
   }
-  cand_.resize(max_near_);
-  near_ok_ = true;
+  candidates_.resize(max_near_);
+  near_taken_ = true;
 }
 
 /* the near lists hold while no grower and no pair-list neighbour of one has moved by slack/2
@@ -363,13 +363,13 @@ void Growth::select_near()
    grower's pair list until the next build); a margin of 1e-9 of the slack keeps the rounding out */
 bool Growth::near_valid() const
 {
-  if (!near_ok_) return false;
+  if (!near_taken_) return false;
   const int nall = atom->nlocal + atom->nghost;
-  if (xnear_.size() != 4 * (size_t)nall) return false;
+  if (x_at_near_.size() != 4 * (size_t)nall) return false;
   const double *const xs = atom->x ? atom->x[0] : nullptr;  // contiguous: xs + 3 j is x[j]
-  const double *const x0 = xnear_.data();                    // x, y, z, reach part
+  const double *const x0 = x_at_near_.data();                    // x, y, z, reach part
   const double lim = 0.25 * slack_ * slack_ * (1.0 - 1e-9);
-  for (const int j : watch_) {
+  for (const int j : watched_) {
     const double *const a = xs + 3 * j, *const b = x0 + 4 * j;
     const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
     if (dx * dx + dy * dy + dz * dz >= lim) return false;
@@ -381,9 +381,9 @@ bool Growth::near_valid() const
 void Growth::collect_wall_neighbours()
 {
   walls_dirty_ = false;
-  if (grow_.empty()) return;  // slot_ is taken only where something grows
+  if (growers_.empty()) return;  // grower_slot_ is taken only where something grows
   const int nlocal = atom->nlocal;
-  const std::vector<int> &slot = slot_;
+  const std::vector<int> &slot = grower_slot_;
   for (int f = 0; f < modify->nfix; ++f) {
     if (strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
     FixWallGran *w = static_cast<FixWallGran *>(modify->fix[f]);
@@ -396,7 +396,7 @@ void Growth::collect_wall_neighbours()
       for (int t = 0; t < ntri; ++t) {
         const std::vector<int> &c = nl->get_contact_list(t);
         for (size_t q = 0; q < c.size(); ++q)
-          if (c[q] < nlocal && slot[c[q]] >= 0) tri_[slot[c[q]]].push_back(TriRef{mesh, t});
+          if (c[q] < nlocal && slot[c[q]] >= 0) mesh_tris_[slot[c[q]]].push_back(TriRef{mesh, t});
       }
     }
   }
@@ -413,8 +413,8 @@ int Growth::steps_to_look()
   const int every = rated ? s_.every : 1;
   if (every > 1 && neighbor->ago % every != 0) return 0;
   const bigint now = update->ntimestep;
-  const int since = last_eval_ < 0 ? every : (int)std::min<bigint>(std::max<bigint>(now - last_eval_, 1), every);
-  last_eval_ = now;
+  const int since = last_look_ < 0 ? every : (int)std::min<bigint>(std::max<bigint>(now - last_look_, 1), every);
+  last_look_ = now;
   return since;
 }
 
@@ -422,7 +422,7 @@ int Growth::steps_to_look()
 void Growth::prepare_look()
 {
   if (walls_dirty_) collect_wall_neighbours();
-  if (!grow_.empty() && !near_valid()) select_near();
+  if (!growers_.empty() && !near_valid()) select_near();
   ContactTable *const table = factor_->pair_table();
   if (table) {
     table->refresh();
@@ -430,7 +430,7 @@ void Growth::prepare_look()
   }
 }
 
-/* grower k's near neighbours within its look's reach, into cand_[0 .. returned count), in list
+/* grower k's near neighbours within its look's reach, into candidates_[0 .. returned count), in list
    order (cand[].d: the distance). A neighbour that i cannot touch even at its regular radius (a
    growing one: sharing the gap) changes nothing: the larger of the two reaches is tested first,
    without j's regular radius, and without a branch (the test goes either way about half the
@@ -443,7 +443,7 @@ int Growth::within_reach(size_t k, int i, double r, double r_reg)
   const int *const nb = near_.data() + near_start_[k];
   const int nnb = near_start_[k + 1] - near_start_[k];
   const double xi0 = xs[3 * i], xi1 = xs[3 * i + 1], xi2 = xs[3 * i + 2];
-  Cand *const cand = cand_.data();
+  Cand *const cand = candidates_.data();
   int nc = 0;
   for (int q = 0; q < nnb; ++q) {
     const int j = nb[q];
@@ -460,7 +460,7 @@ int Growth::within_reach(size_t k, int i, double r, double r_reg)
     const int j = cand[c].j;
     const double d2 = cand[c].d;
     const double rj = radius[j];
-    const bool growing_j = rj < rreg_[j] * SHRUNK;
+    const bool growing_j = rj < regular_radius_[j] * SHRUNK;
     const double reach = mcg::look_reach(r, r_reg, rj, growing_j);
     cand[nr].j = j;
     cand[nr].growing = growing_j;
@@ -471,22 +471,22 @@ int Growth::within_reach(size_t k, int i, double r, double r_reg)
   return nr;
 }
 
-/* grower k's walls within its regular radius: each limits g; their gaps into hw_ */
+/* grower k's walls within its regular radius: each limits g; their gaps into wall_gaps_ */
 void Growth::limit_by_walls(size_t k, int i, double r, double r_reg, mcg::GrowthLimit &g)
 {
   double **const x = atom->x;
   double delta[3];
-  hw_.clear();
-  for (int w = pwall_start_[k]; w < pwall_start_[k + 1]; ++w) {
-    const double h = primitive_walls_[pwall_[w]]->resolveContact(x[i], r, delta) + r;
+  wall_gaps_.clear();
+  for (int w = wall_start_[k]; w < wall_start_[k + 1]; ++w) {
+    const double h = primitive_walls_[walls_in_reach_[w]]->resolveContact(x[i], r, delta) + r;
     g.wall(h);
-    if (h < r_reg) hw_.push_back(h);
+    if (h < r_reg) wall_gaps_.push_back(h);
   }
-  for (const TriRef &t : tri_[k]) {
+  for (const TriRef &t : mesh_tris_[k]) {
     int barysign;
     const double h = t.mesh->triMesh()->resolveTriSphereContact(i, t.tri, r, x[i], delta, barysign) + r;
     g.wall(h);
-    if (h < r_reg) hw_.push_back(h);
+    if (h < r_reg) wall_gaps_.push_back(h);
   }
 }
 
@@ -497,11 +497,12 @@ void Growth::limit_by_walls(size_t k, int i, double r, double r_reg, mcg::Growth
 void Growth::grow(size_t k, int i, double r, double r_new, int nr, LookSums &sum)
 {
   ContactTable *const table = factor_->pair_table();
-  const int krow = table ? krow_[k] : 0;
-  for (int c = 0; c < nr; ++c)
-    sum.work += mcg::growth_work(table ? table->kn_at(krow + kcol_[cand_[c].j]) : 0.0, r, r_new, cand_[c].rj,
-                                 cand_[c].d);
-  for (double hh : hw_) sum.work += mcg::growth_work(kii_[k], r, r_new, 0.0, hh);
+  const int krow = table ? table_row_[k] : 0;
+  for (int c = 0; c < nr; ++c) {
+    const Cand &cd = candidates_[c];
+    sum.work += mcg::growth_work(table ? table->kn_at(krow + table_col_[cd.j]) : 0.0, r, r_new, cd.rj, cd.d);
+  }
+  for (double hh : wall_gaps_) sum.work += mcg::growth_work(own_kn_[k], r, r_new, 0.0, hh);
   double *const w = atom->omega[0] + 3 * i;
   const double ke_rot = 0.2 * atom->rmass[i] * r * r * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   if (s_.keep_spin) {
@@ -519,9 +520,9 @@ void Growth::grow(size_t k, int i, double r, double r_new, int nr, LookSums &sum
 void Growth::remember_holder(size_t k, int i, double r, int nr, const mcg::GrowthLimit &g)
 {
   for (int c = 0; c < nr; ++c)
-    if (g.bound_of(cand_[c].d, cand_[c].rj, cand_[c].growing) <= r) {
-      held_[k] = cand_[c].j;
-      held_tags_[k] = std::make_pair(atom->tag[i], atom->tag[cand_[c].j]);
+    if (g.bound_of(candidates_[c].d, candidates_[c].rj, candidates_[c].growing) <= r) {
+      holder_[k] = candidates_[c].j;
+      holder_tags_[k] = std::make_pair(atom->tag[i], atom->tag[candidates_[c].j]);
       return;
     }
 }
@@ -540,31 +541,31 @@ bool Growth::step()
   const bool free_only = s_.rule == mcg::GrowthRule::Free;
   const double threshold = free_only ? 0.0 : s_.threshold;
   LookSums sum;
-  for (size_t k = 0; k < grow_.size(); ++k) {
-    const int i = grow_[k];
-    const double r = radius[i], r_reg = rreg_[i];
+  for (size_t k = 0; k < growers_.size(); ++k) {
+    const int i = growers_[k];
+    const double r = radius[i], r_reg = regular_radius_[i];
     if (r >= r_reg) continue;
-    const double rate = free_only ? 0.0 : (relax ? since * rate1_[k] : -1.0);
+    const double rate = free_only ? 0.0 : (relax ? since * relax_step_[k] : -1.0);
     mcg::GrowthLimit g(r, r_reg, threshold, rate);
     // held at its radius at the last look by neighbour j (an overlap of the allowance or
     // more): while j alone still holds it, it does not grow, whatever the rest of the look
     // would find; the look stops there (the same radius, spin and work as the whole look; only
     // the overlap reported for it is j's)
-    if (held_[k] >= 0) {
-      const int j = held_[k];
+    if (holder_[k] >= 0) {
+      const int j = holder_[k];
       const double *const xi = xs + 3 * i, *const xj = xs + 3 * j;
       const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double rj = radius[j];
-      g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < rreg_[j] * SHRUNK);
+      g.neighbour(std::sqrt(dx * dx + dy * dy + dz * dz), rj, rj < regular_radius_[j] * SHRUNK);
       if (g.held()) {
         sum.ratio = std::max(sum.ratio, g.max_overlap() / (2.0 * r));
         continue;
       }
-      held_[k] = -1;
+      holder_[k] = -1;
       g = mcg::GrowthLimit(r, r_reg, threshold, rate);
     }
     const int nr = within_reach(k, i, r, r_reg);
-    for (int c = 0; c < nr; ++c) g.neighbour(cand_[c].d, cand_[c].rj, cand_[c].growing);
+    for (int c = 0; c < nr; ++c) g.neighbour(candidates_[c].d, candidates_[c].rj, candidates_[c].growing);
     limit_by_walls(k, i, r, r_reg, g);
     if (s_.steps > 1) g.cap(since * r_reg / s_.steps);
     const double r_new = g.radius();
@@ -580,6 +581,6 @@ bool Growth::step()
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
   work_ += all[0];
   rot_energy_ += all[1];
-  t_ += MPI_Wtime() - t0;
+  seconds_ += MPI_Wtime() - t0;
   return true;
 }

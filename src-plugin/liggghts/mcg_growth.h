@@ -75,7 +75,7 @@ class Growth : protected Pointers {
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
 
   const Settings &settings() const { return s_; }
-  void init();     // the primitive walls of this run; whether the pair's model is hooke/cg
+  void init();  // the primitive walls of this run; whether the pair's model is hooke/cg
   /* lists at the regular radii: before a neighbour build (pre_neighbor), every shrunk local
      and ghost atom takes its regular radius; when the pair style starts computing forces
      (after every fix's pre_force, where the walls build their lists), restore() gives the
@@ -97,11 +97,11 @@ class Growth : protected Pointers {
   double rotational_energy_change() const { return rot_energy_; }
   void set_work(double w) { work_ = w; }        // restart
   void set_rotational_energy_change(double e) { rot_energy_ = e; }  // restart
-  bigint last_look() const { return last_eval_; }   // step of the last look (-1: none yet)
-  void set_last_look(bigint step) { last_eval_ = step; }  // restart
-  double seconds() const { return t_; }                  // collecting and growing
-  double collect_seconds() const { return t_collect_; }  // of which collecting at builds
-  void reset_seconds() { t_ = t_collect_ = 0.0; }
+  bigint last_look() const { return last_look_; }   // step of the last look (-1: none yet)
+  void set_last_look(bigint step) { last_look_ = step; }  // restart
+  double seconds() const { return seconds_; }                  // collecting and growing
+  double collect_seconds() const { return collect_seconds_; }  // of which collecting at builds
+  void reset_seconds() { seconds_ = collect_seconds_ = 0.0; }
 
  private:
   void collect_wall_neighbours();
@@ -121,52 +121,55 @@ class Growth : protected Pointers {
   Settings s_;
   bigint ngrow_global_;
   void gather_pairs();  // after a build: each grower's pair-list neighbours (pair_start_, pair_nb_)
-  void select_near();   // the near lists from those, and the positions they hold for near_valid
+  void select_near();  // the near lists from those, and the positions they hold for near_valid
   bool near_valid() const;
 
-  std::vector<int> grow_;                   // local shrunk atoms
-  std::vector<int> slot_;                   // per local and ghost atom: its index in grow_, or -1
-  std::vector<double> rreg_;                // per local and ghost atom: its regular radius
-  std::vector<int> held_;                   // per grower: the neighbour that held it at its radius at its last look, or -1
-  std::vector<std::pair<int, int> > held_tags_;  // per grower: (its ID, that neighbour's ID) where held_ >= 0
-  std::vector<std::pair<int, int> > carry_;      // collect's scratch: those pairs from before the build
-  std::vector<double> kii_, rate1_;         // per grower: kn of its own contact; relax growth per step
-  std::vector<int> krow_, kcol_;            // per grower, per local and ghost atom: the pair table's row, column
-  int kversion_ = -2;                       // the table's version they were taken for
+  std::vector<int> growers_;  // local shrunk atoms
+  std::vector<int> grower_slot_;  // per local and ghost atom: its index in growers_, or -1
+  std::vector<double> regular_radius_;  // per local and ghost atom: its regular radius
+  std::vector<int> holder_;  // per grower: the neighbour that held it at its radius at its last look, or -1
+  std::vector<std::pair<int, int> > holder_tags_;  // per grower: (its ID, that neighbour's ID) where holder_ >= 0
+  std::vector<std::pair<int, int> > holder_tags_before_;  // collect's scratch: those pairs from before the build
+  std::vector<double> own_kn_, relax_step_;  // per grower: kn of its own contact; relax growth per step
+  std::vector<int> table_row_, table_col_;  // per grower, per local and ghost atom: the pair table's row, column
+  int kversion_ = -2;  // the table's version they were taken for
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..
   // near_start_[k + 1])
   std::vector<int> near_start_, near_;
   // grower k's pair-list neighbours (local + ghost) in pair_nb_[pair_start_[k] .. pair_start_[k + 1]],
   // in the pair list's order, until the next build: the near lists are taken from these
   std::vector<int> pair_start_, pair_nb_;
-  std::vector<std::pair<int, int> > pairs_;  // gather_pairs' scratch: (grower slot, neighbour)
-  std::vector<int> fill_;                   // gather_pairs' scratch
-  std::vector<double> xnear_;               // x, y, z of every watched atom when near_ was taken, and
-                                            // its part of the near reach, max(r, r_reg) + slack (stride 4)
-  std::vector<char> watched_;               // gather_pairs' scratch: 1 for a grower or a pair-list neighbour of one
-  std::vector<int> watch_;                  // those atoms: near_valid checks their motion only
-  std::vector<char> growing_;               // select_near's scratch: 1 for a shrunk atom, per watched atom
-  double slack_;                            // distance the near lists leave for motion (0: off)
-  bool near_ok_;                            // near_ was taken (false until the first collect)
-  std::vector<char> grower_;                // gather_pairs' scratch: 1 for a local grower, per local and ghost atom
-  std::vector<double> grower_reach_;        // select_near's scratch: per local grower, its near_reach_grower as j is still, grows
-  std::vector<int> pwall_start_, pwall_;     // grower k's primitive walls within reach: pwall_[pwall_start_[k] ..]
-  int max_near_ = 0;                        // longest near list
+  std::vector<std::pair<int, int> > pair_scratch_;  // gather_pairs' scratch: (grower slot, neighbour)
+  std::vector<int> fill_scratch_;  // gather_pairs' scratch
+  // x, y, z of every watched atom when near_ was taken, and its part of the near reach,
+  // max(r, r_reg) + slack (stride 4)
+  std::vector<double> x_at_near_;
+  std::vector<char> is_watched_;  // gather_pairs' scratch: 1 for a grower or a pair-list neighbour of one
+  std::vector<int> watched_;  // those atoms: near_valid checks their motion only
+  std::vector<char> is_shrunk_;  // select_near's scratch: 1 for a shrunk atom, per watched atom
+  double slack_;  // distance the near lists leave for motion (0: off)
+  bool near_taken_;  // near_ was taken (false until the first collect)
+  std::vector<char> is_local_grower_;  // gather_pairs' scratch: 1 for a local grower, per local and ghost atom
+  // select_near's scratch: per local grower, its near_reach_grower as j is still, grows
+  std::vector<double> grower_reach_;
+  // grower k's primitive walls within reach: walls_in_reach_[wall_start_[k] ..]
+  std::vector<int> wall_start_, walls_in_reach_;
+  int max_near_ = 0;  // longest near list
   struct Cand { int j; int growing; double d, rj; };
-  std::vector<Cand> cand_;                  // a look's candidates, then those within its reach (scratch, max_near_ long)
-  std::vector<double> hw_;                  // a look's wall distances within reach (scratch)
+  std::vector<Cand> candidates_;  // a look's candidates, then those within its reach (scratch, max_near_ long)
+  std::vector<double> wall_gaps_;  // a look's wall distances within reach (scratch)
   struct TriRef { FixMeshSurface *mesh; int tri; };
-  std::vector<std::vector<TriRef> > tri_;
+  std::vector<std::vector<TriRef> > mesh_tris_;
   std::vector<PrimitiveWall *> primitive_walls_;
   bool walls_dirty_;
   double max_overlap_ratio_;
   double work_;
   double rot_energy_ = 0.0;
-  double t_, t_collect_;
-  bigint last_eval_;  // step of the last growth look (-1: none yet)
-  bool active_ = false;                            // this run: the pair's contact table is there
+  double seconds_, collect_seconds_;
+  bigint last_look_;  // step of the last growth look (-1: none yet)
+  bool active_ = false;  // this run: the pair's contact table is there
   std::vector<std::pair<int, double> > inflated_;  // atoms at their regular radius for a build, and their radius
-  bool built_ = false;                             // inflated for a build, not yet restored
+  bool built_ = false;  // inflated for a build, not yet restored
 };
 
 }  // namespace LIGGGHTS_MCG
