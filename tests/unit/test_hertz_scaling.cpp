@@ -1,0 +1,103 @@
+// Unit tests of physics/hertz_scaling.h: the Hertz contact's closed forms against a direct
+// integration, and its CG scaling laws.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hertz_scaling.h"
+
+using namespace mcg;
+
+namespace {
+const HertzMaterial P{5e6, 0.25, 0.9, 0.5};  // a soft primary material (E 5 MPa)
+const double RP = 0.5e-3, MP = 2500.0 * M_PI / 6.0 * 1e-9;  // primary radius and mass
+
+struct Integrated {
+  double tc, dmax, e;
+};
+
+/* two equal spheres (modulus E, radius R, mass m each) colliding head on at v, integrated with
+   RK4 until the overlap is gone: independent of the closed forms */
+Integrated integrate(double E, double nu, double e, double R, double m, double v)
+{
+  const double Es = effective_modulus(E, nu, E, nu), Rs = effective_radius(R, R), ms = 0.5 * m;
+  const double h = hertz_collision_time(ms, Rs, Es, v) / 200000.0;
+  double x = 0.0, u = v, t = 0.0, dmax = 0.0;
+  auto acc = [&](double xx, double uu) { return -hertz_normal_force(Es, Rs, ms, e, xx, uu) / ms; };
+  for (;;) {
+    const double k1x = u, k1u = acc(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
+    const double xn = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double un = u + h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    if (xn <= 0.0 && t > 0.0) {
+      const double f = x / (x - xn);
+      return {t + f * h, dmax, -(u + f * (un - u)) / v};
+    }
+    x = std::max(xn, 0.0);
+    u = un;
+    t += h;
+    dmax = std::max(dmax, x);
+  }
+}
+}  // namespace
+
+/* Break caught: a wrong constant in hertz_collision_time (2.94 for 2.87) or the 15/16 of the
+   peak overlap; a damping that makes the restitution depend on the impact speed */
+TEST(Hertz, ClosedFormsAgainstADirectIntegration)
+{
+  const double Es = effective_modulus(P.E, P.nu, P.E, P.nu), Rs = effective_radius(RP, RP);
+  for (double v : {0.05, 0.5, 5.0}) {
+    const Integrated r = integrate(P.E, P.nu, 1.0, RP, MP, v);
+    EXPECT_NEAR(r.tc / hertz_collision_time(0.5 * MP, Rs, Es, v), 1.0, 1e-5) << "v " << v;
+    EXPECT_NEAR(r.dmax / hertz_max_overlap(0.5 * MP, Rs, Es, v), 1.0, 1e-6) << "v " << v;
+    EXPECT_NEAR(r.e, 1.0, 1e-6);
+  }
+  // t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5), the usual rounding of the constant
+  const double v = 1.0;
+  EXPECT_NEAR(hertz_collision_time(0.5 * MP, Rs, Es, v) / std::pow(0.25 * MP * MP / (Rs * Es * Es * v), 0.2), 2.87, 0.002);
+  // LIGGGHTS' damping: the restitution is the same at every impact speed (the damped Hertz
+  // equation is scale-free), and it is the coefficient given (to 1e-5)
+  for (double e : {0.5, 0.9}) {
+    const double e1 = integrate(P.E, P.nu, e, RP, MP, 0.05).e, e2 = integrate(P.E, P.nu, e, RP, MP, 5.0).e;
+    EXPECT_NEAR(e1 / e2, 1.0, 1e-6) << "e " << e;
+    EXPECT_NEAR(e1, e, 1e-5) << "e " << e;
+  }
+}
+
+/* Break caught: l2 with a scaled modulus, or l3 with l^3 for l^(5/2) */
+TEST(Hertz, ScalingLawsKeepWhatTheySay)
+{
+  const double Es = effective_modulus(P.E, P.nu, P.E, P.nu), Rs = effective_radius(RP, RP), v = 0.7;
+  const double tc1 = hertz_collision_time(0.5 * MP, Rs, Es, v), d1 = hertz_max_overlap(0.5 * MP, Rs, Es, v);
+  for (double l : {2.0, std::cbrt(2.0), 4.0}) {
+    const double m = l * l * l * MP, R = l * RP;
+    const HertzMaterial g2 = hertz_same_factor(P, l, Scaling::L2), g3 = hertz_same_factor(P, l, Scaling::L3);
+    EXPECT_EQ(g2.E, P.E);
+    EXPECT_EQ(g2.e, P.e);
+    // l2: the relative overlap and the restitution kept, the collision time l times the primary's
+    const Integrated r2 = integrate(g2.E, g2.nu, g2.e, R, m, v);
+    const Integrated p2 = integrate(P.E, P.nu, P.e, RP, MP, v);
+    EXPECT_NEAR(r2.dmax / R, p2.dmax / RP, 1e-6 * p2.dmax / RP) << "l " << l;
+    EXPECT_NEAR(r2.tc / (l * p2.tc), 1.0, 1e-5) << "l " << l;
+    EXPECT_NEAR(r2.e / p2.e, 1.0, 1e-6) << "l " << l;
+    // l3: the absolute overlap and the collision time kept; the force at an overlap l^3 times
+    EXPECT_NEAR(g3.E, std::pow(l, 2.5) * P.E, 1e-9 * g3.E);
+    const double Es3 = effective_modulus(g3.E, g3.nu, g3.E, g3.nu), Rs3 = effective_radius(R, R);
+    EXPECT_NEAR(hertz_collision_time(0.5 * m, Rs3, Es3, v) / tc1, 1.0, 1e-12) << "l " << l;
+    EXPECT_NEAR(hertz_max_overlap(0.5 * m, Rs3, Es3, v) / d1, 1.0, 1e-12) << "l " << l;
+    EXPECT_NEAR(hertz_normal_force(Es3, Rs3, 0.5 * m, 1.0, d1, 0.0) / hertz_normal_force(Es, Rs, 0.5 * MP, 1.0, d1, 0.0),
+                l * l * l, 1e-9 * l * l * l);
+    // sds and sds-fric as the linear laws: restitution e^sqrt(l^3), friction mu / sqrt(l)
+    const HertzMaterial gs = hertz_same_factor(P, l, Scaling::SDSFric);
+    EXPECT_NEAR(gs.e, std::pow(P.e, std::sqrt(l * l * l)), 1e-12);
+    EXPECT_NEAR(gs.mu, P.mu / std::sqrt(l), 1e-12);
+    EXPECT_EQ(gs.E, g3.E);
+  }
+  // a mixed pair: the mean of the two same-factor materials, the pair's own geometry
+  const HertzMaterial m14 = hertz_mixed_factor(P, 1.0, 4.0, Scaling::L3);
+  EXPECT_NEAR(m14.E, 0.5 * (1.0 + 32.0) * P.E, 1e-9 * m14.E);
+  EXPECT_NEAR(effective_radius(RP, 4 * RP), 0.8 * RP, 1e-18);
+}
