@@ -16,6 +16,34 @@ namespace LIGGGHTS_MCG {
 
 using namespace LAMMPS_NS;
 
+namespace {
+/* the sub-models whose scaling with the CG factor this package states: cohesion off, rolling
+   friction off or cdt (its torque mu_r R F_n scales with the scaled normal force and the
+   actual radius), the default surface; anything else would act on coarse grains unscaled */
+template <class Model>
+void check_sub_models(Error *error, Model *m, const char *who, double l)
+{
+  struct Allowed {
+    const char *type, *what, *names[3];
+  };
+  const Allowed allowed[] = {{"cohesion", "cohesion model", {"off", NULL, NULL}},
+                             {"rolling_friction", "rolling-friction model", {"off", "cdt", NULL}},
+                             {"surface", "surface model", {"default", NULL, NULL}}};
+  for (const Allowed &a : allowed) {
+    bool ok = false;
+    for (const char *n : a.names)
+      if (n && m->contact_match(a.type, n)) ok = true;
+    if (ok) continue;
+    char msg[800];
+    snprintf(msg, sizeof msg,
+             "%.200s: entities with CG factor %g are present, but its %s has no stated scaling with the CG factor "
+             "(supported: %s%s%s): it would act on coarse grains unscaled; remove it or use only entities of factor 1",
+             who, l, a.what, a.names[0], a.names[1] ? ", " : "", a.names[1] ? a.names[1] : "");
+    error->all(FLERR, msg);
+  }
+}
+}  // namespace
+
 void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
 {
   Error *error = lmp->error;
@@ -28,6 +56,7 @@ void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
              "scaling l2|l3|sds|sds-fric')", l);
     error->all(FLERR, msg);
   }
+  if (pair && l > 0.0) check_sub_models(error, pair, "pair_style gran", l);
   Modify *modify = lmp->modify;
   for (int k = 0; k < modify->nfix; ++k) {
     Fix *f = modify->fix[k];
@@ -43,6 +72,10 @@ void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
         error->all(FLERR, msg);
       }
       continue;
+    }
+    if (l > 0.0) {
+      snprintf(msg, sizeof msg, "fix %s (%s)", f->id, f->style);
+      check_sub_models(error, w, msg, l);
     }
     const std::map<std::string, mcg::Scaling>::const_iterator it = laws.walls.find(f->id);
     if (laws.pair_registered && it != laws.walls.end() && it->second != laws.pair) {
