@@ -40,12 +40,15 @@ class Variant:
 
 class Case:
     def __init__(self, here, example, script, variants, dt_of_lmin, size_note, title, lmax_color, ref_label,
-                 projection=("x", "z"), slice_=None, tend=0.3, t0=0.1):
+                 projection=("x", "z"), slice_=None, tend=0.3, t0=0.1, cost=None):
         self.here, self.example, self.script, self.variants = here, example, script, variants
         self.dt_of_lmin, self.size_note, self.title = dt_of_lmin, size_note, title
         self.lmax_color, self.ref_label, self.projection = lmax_color, ref_label, projection
         self.tend, self.t0 = tend, t0  # default simulated discharge time and steady-window start
         self.slice = slice_  # (axis, half width): snapshots show only that slab of grains
+        # (cost CSV of the cost protocol in here, {ladder variant: its row there}): cost.png's
+        # t_n; without it cost.png shows the ladder's wall-time ratio, said so on its axis
+        self.cost = cost
         # the checkout the driver lives in (validation/<case>/): its example, build and git
         self.root = os.path.dirname(os.path.dirname(os.path.abspath(here)))
 
@@ -267,6 +270,38 @@ def plots(case, rows):
     _save(fig, case, "deviation.png")
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
+    if case.cost:
+        _cost_by_protocol(case, rows, ax, plt)
+        _save(fig, case, "cost.png")
+    else:
+        _cost_by_wall_ratio(case, shown, ax)
+        _save(fig, case, "cost.png")
+    _placement(case, rows, plt)
+
+
+def _cost_by_protocol(case, rows, ax, plt):
+    """|delta| against the cost protocol's t_n (with its range) of the variants it timed"""
+    from .tables import read_variants
+    csv_name, names = case.cost
+    timed = read_variants(os.path.join(case.here, csv_name))
+    k = 0
+    for x in rows:
+        row = timed.get(names.get(x["v"].name, ""))
+        if row is None or x is rows[0]:
+            continue
+        tn, lo, hi = float(row["t_n"]), float(row["t_n_min"]), float(row["t_n_max"])
+        ax.errorbar(tn, abs(x["delta"]), xerr=[[tn - lo], [hi - tn]], yerr=x["delta_se"], fmt="o", color="C%d" % k,
+                    label="%s (%s)" % (x["v"].label, names[x["v"].name]))
+        k += 1
+    ax.set_xscale("log")
+    ax.set_xlabel("t_n: cost / %s cost, by the cost protocol (%s)" % (case.ref_label, csv_name))
+    ax.set_ylabel("|relative deviation|")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title("Accuracy against cost")
+    ax.legend(fontsize=7)
+
+
+def _cost_by_wall_ratio(case, shown, ax):
     for k, x in enumerate(shown[1:]):
         c = "C%d" % k
         ax.errorbar(x["t_norm"], abs(x["delta"]), yerr=x["delta_se"], fmt="o", color=c, label=x["v"].label)
@@ -279,12 +314,15 @@ def plots(case, rows):
                 mew=0.5, label="single seeds" if x is seeded[0] else None)
     ax.plot([], [], "ks", mfc="none", label="paper (open squares)")
     ax.set_xscale("log")
-    ax.set_xlabel("computation time / %s computation time" % case.ref_label)
+    ax.set_xlabel("wall time / %s wall time (runs that shared the cores;\nnot the cost protocol)" % case.ref_label)
     ax.set_ylabel("|relative deviation|")
     ax.set_title("Accuracy against cost")
     ax.legend(fontsize=8)
-    _save(fig, case, "cost.png")
 
+
+def _placement(case, rows, plt):
+    """placement.png (the zone-placement study), snapshots.png and the rest of the figures"""
+    shown = [x for x in rows if x["v"].main]
     study = [x for x in rows if x["v"].zone_dist is not None]
     if study:
         fig, ax = plt.subplots(figsize=(5.5, 4))
@@ -296,7 +334,7 @@ def plots(case, rows):
             ax.errorbar([x["v"].zone_dist for x in xs_], [x["delta"] for x in xs_], yerr=[x["delta_se"] for x in xs_],
                         fmt="o-", capsize=3, label=g)
             for x in xs_:
-                ax.annotate("t/t_ref %.3f" % x["t_norm"], (x["v"].zone_dist, x["delta"]), fontsize=7,
+                ax.annotate("N/N_ref %.3f" % x["n_norm"], (x["v"].zone_dist, x["delta"]), fontsize=7,
                             textcoords="offset points", xytext=(4, 4))
                 if x["v"].seeds is not None:
                     ax.plot([x["v"].zone_dist + 0.03] * len(x["seed_deltas"]), x["seed_deltas"], "o", ms=3, color="0.5",

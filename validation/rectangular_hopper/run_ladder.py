@@ -145,7 +145,10 @@ VARIANTS = [
     mcg("mcg421_z05", 0.01, 0.005, False),
 ]
 
-CASE = L.Case(HERE, "rectangular_hopper", "in.rectangular_hopper", VARIANTS,
+# cost.png: t_n by the cost protocol (cost_small.csv) of the variants it timed
+COST = ("cost_small.csv", {"mcg421_rate03_every30": "small_mcg421"})
+
+CASE = L.Case(HERE, "rectangular_hopper", "in.rectangular_hopper", VARIANTS, cost=COST,
               dt_of_lmin=lambda lmin: 3.2e-6 * lmin,  # l2 scaling: the step grows with the finest factor
               size_note="size small (16 mm slab periodic in y, 60 mm fill)", title="Rectangular hopper (periodic slab)",
               lmax_color=4, ref_label="no CG")
