@@ -84,13 +84,8 @@ inline HertzMaterial hertz_mixed_factor(const HertzMaterial &p, double la, doubl
   return m;
 }
 
-/* LIGGGHTS' beta(e) = ln e / sqrt(ln^2 e + pi^2) (0 for e = 1) */
-inline double hertz_beta(double e)
-{
-  if (e >= 1.0) return 0.0;
-  const double le = std::log(e);
-  return le / std::sqrt(le * le + M_PI * M_PI);
-}
+/* LIGGGHTS' beta(e) = ln e / sqrt(ln^2 e + pi^2): the linear laws' damping ratio, negated */
+inline double hertz_beta(double e) { return -damping_ratio(e); }
 
 /* the normal force of the Hertz contact at overlap delta and normal overlap rate vn (> 0
    approaching), with LIGGGHTS' damping */

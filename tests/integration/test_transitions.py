@@ -100,21 +100,26 @@ class SpinThroughGrowth(unittest.TestCase):
             with self.subTest(**kw):
                 self.refined_spinning_grain(kw)
 
-    def refined_spinning_grain(self, kw):
+    def spinning_grain_refined(self, spin="", **kw):
+        """a grain of factor 2 spinning at 100 rad/s about z, refined at rest in empty space
+        (fix mcg/refine's spin keyword if given): the run, its final state (8 children asserted),
+        the audit line and the parent's angular momentum and rotational energy"""
         s = empty_space("relax", 0.015, **kw) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
-        s += REFINE_ALL + AUDIT
+        s += (REFINE_ALL.replace("target 1 every 10", "target 1 every 10 spin " + spin) if spin else REFINE_ALL) + AUDIT
         wd, out = H.run(s)
         a = state(out, "after")
         self.assertEqual(a["n"], 8)
+        return wd, out, a, H.marked(out, "audit"), 0.4 * 8 * MP * DP ** 2 * 100.0, 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
+
+    def refined_spinning_grain(self, kw):
+        wd, out, a, audit, lz_p, ke_p = self.spinning_grain_refined(**kw)
         # the audit of the refinement (break caught: a wrong sign, a missing child, spin or
         # orbital terms mixed up): against closed forms. The paper's rule at the regular size
         # halves the spin angular momentum (8 children of l = 1 at 2 omega) and keeps the
         # rotational energy; born at (2 - sqrt 3) of their regular radius with I omega
         # kept, the children hold (r_reg / r_start)^2 = 1 / (2 - sqrt 3)^2 times the parent's
         # rotational energy at birth, which their growth removes
-        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = H.marked(out, "audit")
-        lz_p = 0.4 * 8 * MP * DP ** 2 * 100.0
-        ke_p = 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
+        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = audit
         self.assertEqual(ke_t, 0.0)
         self.assertAlmostEqual(dl / lz_p, 0.5, delta=1e-9)
         # start radius / parent radius: 1 - sqrt(3) g / 2, children at +-g d/2 (g = 1 + 1e-9, the
@@ -153,14 +158,8 @@ class SpinThroughGrowth(unittest.TestCase):
         # the children's orbital motion) falls to 0.4 / J of the parent's. Break caught: the
         # children given w' but not the velocity w' x d (angular momentum 0.5 of the parent's
         # lost, no translation)
-        s = empty_space("relax", 0.015) + single(1, 0.01, 0.01, 0.01, 2 * DP) + "set atom 1 omegaz 100\n"
-        s += REFINE_ALL.replace("target 1 every 10", "target 1 every 10 spin rigid") + AUDIT
-        wd, out = H.run(s)
-        a = state(out, "after")
-        self.assertEqual(a["n"], 8)
-        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = H.marked(out, "audit")
-        lz_p = 0.4 * 8 * MP * DP ** 2 * 100.0
-        ke_p = 0.5 * 0.4 * 8 * MP * DP ** 2 * 100.0 ** 2
+        wd, out, a, audit, lz_p, ke_p = self.spinning_grain_refined(spin="rigid")
+        ke_t, ke_r, dl, c_t, c_r, c_l, g_r = audit
         g = 1.0 + 1e-9
         d2 = 3.0 * (0.5 * g) ** 2
         rs = 1.0 - math.sqrt(d2)

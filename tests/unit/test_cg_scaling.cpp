@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cg_scaling.h"
+#include "integrate_contact.h"
 
 using namespace mcg;
 
@@ -32,49 +33,6 @@ TEST(Scaling, DampingRatioInvertsRestitution)
 {
   for (double e : {0.05, 0.3, 0.5, 0.8, 0.9, 0.99}) EXPECT_NEAR(restitution_from_ratio(damping_ratio(e)), e, 1e-12);
   EXPECT_EQ(damping_ratio(1.0), 0.0);
-}
-
-/* the contact of two grains integrated directly (RK4, 200,000 steps per undamped half period):
-   m x'' = -k x - gamma x' from x = 0, x' = v until x returns to 0. Independent of the closed
-   forms of cg_scaling.h: their collision time, peak overlap and restitution against it.
-   Break caught: a sign or a factor 2 in damping_ratio, gamma or the damped frequency. */
-struct Integrated {
-  double tc, dmax, e;
-};
-static Integrated integrate_contact(double k, double m, double gamma, double v)
-{
-  const double h = M_PI * std::sqrt(m / k) / 200000.0;
-  double x = 0.0, u = v, t = 0.0, dmax = 0.0;
-  auto acc = [&](double xx, double uu) { return (-k * xx - gamma * uu) / m; };
-  for (;;) {
-    const double k1x = u, k1u = acc(x, u);
-    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
-    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
-    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
-    const double xn = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double un = u + h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
-    if (xn <= 0.0 && t > 0.0) {  // the contact ends within this step: linear in x
-      const double f = x / (x - xn);
-      return {t + f * h, dmax, -(u + f * (un - u)) / v};
-    }
-    x = xn;
-    u = un;
-    t += h;
-    dmax = std::max(dmax, x);
-  }
-}
-
-TEST(Scaling, ClosedFormsAgainstADirectIntegration)
-{
-  for (double e : {0.3, 0.6, 0.9, 0.99}) {
-    for (double l : {1.0, 2.0, 4.0}) {
-      const double m = meff_of(l), k = 1000.0 * l, v = 0.7;
-      const Integrated r = integrate_contact(k, m, gamma_from_restitution(k, m, e), v);
-      EXPECT_NEAR(r.tc / collision_time(k, m, e), 1.0, 1e-6) << "e " << e << " l " << l;
-      EXPECT_NEAR(r.dmax / max_overlap(k, m, e, v), 1.0, 1e-6) << "e " << e << " l " << l;
-      EXPECT_NEAR(r.e / e, 1.0, 1e-6) << "e " << e << " l " << l;
-    }
-  }
 }
 
 TEST(Scaling, L3KeepsCollisionTimeRestitutionAndAbsoluteOverlap)
@@ -212,33 +170,12 @@ TEST(Scaling, DashpotStability)
 }
 
 namespace {
-// a head-on linear spring-dashpot collision integrated directly (RK4, 2e5 steps per
-// undamped half period): overlap x, m x'' = -k x - gamma x', from x = 0, x' = v until x = 0
-// again. Returns the exit speed ratio, the contact duration and the largest overlap
-struct Measured {
-  double e, tc, xmax;
-};
+// a head-on linear spring-dashpot collision integrated directly (integrate_contact.h, 2e5
+// steps per undamped half period): m x'' = -k x - gamma x'
 Measured integrate_collision(double k, double m, double gamma, double v)
 {
-  const double h = M_PI * std::sqrt(m / k) / 2e5;
-  double x = 0.0, u = v, t = 0.0, xmax = 0.0;
-  auto acc = [&](double xx, double uu) { return (-k * xx - gamma * uu) / m; };
-  while (true) {
-    const double k1x = u, k1u = acc(x, u);
-    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
-    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
-    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
-    const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
-    if (xn <= 0.0 && t > 0.0) {  // the exit, interpolated within the step
-      const double f = x / (x - xn);
-      return {-(u + f * (un - u)) / v, t + f * h, xmax};
-    }
-    x = xn;
-    u = un;
-    t += h;
-    xmax = std::max(xmax, x);
-  }
+  return integrate_contact([&](double x, double u) { return (-k * x - gamma * u) / m; }, v,
+                           M_PI * std::sqrt(m / k) / 2e5);
 }
 }  // namespace
 

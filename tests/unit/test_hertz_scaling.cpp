@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hertz_scaling.h"
+#include "integrate_contact.h"
 
 using namespace mcg;
 
@@ -13,34 +14,13 @@ namespace {
 const HertzMaterial P{5e6, 0.25, 0.9, 0.5};  // a soft primary material (E 5 MPa)
 const double RP = 0.5e-3, MP = 2500.0 * M_PI / 6.0 * 1e-9;  // primary radius and mass
 
-struct Integrated {
-  double tc, dmax, e;
-};
-
 /* two equal spheres (modulus E, radius R, mass m each) colliding head on at v, integrated with
-   RK4 until the overlap is gone: independent of the closed forms */
-Integrated integrate(double E, double nu, double e, double R, double m, double v)
+   RK4 (integrate_contact.h): independent of the closed forms */
+Measured integrate(double E, double nu, double e, double R, double m, double v)
 {
   const double Es = effective_modulus(E, nu, E, nu), Rs = effective_radius(R, R), ms = 0.5 * m;
-  const double h = hertz_collision_time(ms, Rs, Es, v) / 200000.0;
-  double x = 0.0, u = v, t = 0.0, dmax = 0.0;
-  auto acc = [&](double xx, double uu) { return -hertz_normal_force(Es, Rs, ms, e, xx, uu) / ms; };
-  for (;;) {
-    const double k1x = u, k1u = acc(x, u);
-    const double k2x = u + 0.5 * h * k1u, k2u = acc(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
-    const double k3x = u + 0.5 * h * k2u, k3u = acc(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
-    const double k4x = u + h * k3u, k4u = acc(x + h * k3x, u + h * k3u);
-    const double xn = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    const double un = u + h / 6.0 * (k1u + 2 * k2u + 2 * k3u + k4u);
-    if (xn <= 0.0 && t > 0.0) {
-      const double f = x / (x - xn);
-      return {t + f * h, dmax, -(u + f * (un - u)) / v};
-    }
-    x = std::max(xn, 0.0);
-    u = un;
-    t += h;
-    dmax = std::max(dmax, x);
-  }
+  return integrate_contact([&](double x, double u) { return -hertz_normal_force(Es, Rs, ms, e, x, u) / ms; }, v,
+                           hertz_collision_time(ms, Rs, Es, v) / 200000.0);
 }
 }  // namespace
 
@@ -50,9 +30,9 @@ TEST(Hertz, ClosedFormsAgainstADirectIntegration)
 {
   const double Es = effective_modulus(P.E, P.nu, P.E, P.nu), Rs = effective_radius(RP, RP);
   for (double v : {0.05, 0.5, 5.0}) {
-    const Integrated r = integrate(P.E, P.nu, 1.0, RP, MP, v);
+    const Measured r = integrate(P.E, P.nu, 1.0, RP, MP, v);
     EXPECT_NEAR(r.tc / hertz_collision_time(0.5 * MP, Rs, Es, v), 1.0, 1e-5) << "v " << v;
-    EXPECT_NEAR(r.dmax / hertz_max_overlap(0.5 * MP, Rs, Es, v), 1.0, 1e-6) << "v " << v;
+    EXPECT_NEAR(r.xmax / hertz_max_overlap(0.5 * MP, Rs, Es, v), 1.0, 1e-6) << "v " << v;
     EXPECT_NEAR(r.e, 1.0, 1e-6);
   }
   // t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5), the usual rounding of the constant
@@ -78,9 +58,9 @@ TEST(Hertz, ScalingLawsKeepWhatTheySay)
     EXPECT_EQ(g2.E, P.E);
     EXPECT_EQ(g2.e, P.e);
     // l2: the relative overlap and the restitution kept, the collision time l times the primary's
-    const Integrated r2 = integrate(g2.E, g2.nu, g2.e, R, m, v);
-    const Integrated p2 = integrate(P.E, P.nu, P.e, RP, MP, v);
-    EXPECT_NEAR(r2.dmax / R, p2.dmax / RP, 1e-6 * p2.dmax / RP) << "l " << l;
+    const Measured r2 = integrate(g2.E, g2.nu, g2.e, R, m, v);
+    const Measured p2 = integrate(P.E, P.nu, P.e, RP, MP, v);
+    EXPECT_NEAR(r2.xmax / R, p2.xmax / RP, 1e-6 * p2.xmax / RP) << "l " << l;
     EXPECT_NEAR(r2.tc / (l * p2.tc), 1.0, 1e-5) << "l " << l;
     EXPECT_NEAR(r2.e / p2.e, 1.0, 1e-6) << "l " << l;
     // l3: the absolute overlap and the collision time kept; the force at an overlap l^3 times
