@@ -19,6 +19,7 @@
 #include "tri_mesh.h"
 #include "update.h"
 
+#include "constriction.h"
 #include "mcg_args.h"
 #include "parse.h"
 #include "refine_pattern.h"
@@ -141,6 +142,8 @@ FixMcgAdapt::FixMcgAdapt(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
 }
 
+FixMcgAdapt::~FixMcgAdapt() {}  // here, where mcg::Constriction is complete
+
 void FixMcgAdapt::init()
 {
   FixMcgZone::init();
@@ -180,13 +183,13 @@ void FixMcgAdapt::read_constriction()
       tris[t].b[d] = all[9 * t + 3 + d];
       tris[t].c[d] = all[9 * t + 6 + d];
     }
-  constriction_ = mcg::Constriction(tris);
+  constriction_.reset(new mcg::Constriction(tris));
   char msg[300];
-  if (constriction_.empty()) {
+  if (constriction_->empty()) {
     snprintf(msg, sizeof msg, "constriction '%s' has no triangles", mesh_id_.c_str());
     error->fix_error(FLERR, this, msg);
   }
-  width_ = width_user_ > 0.0 ? width_user_ : constriction_.width();
+  width_ = width_user_ > 0.0 ? width_user_ : constriction_->width();
   if (!(width_ > 0.0)) {
     snprintf(msg, sizeof msg, "constriction '%s' is a line or a point: give its width ('width w')", mesh_id_.c_str());
     error->fix_error(FLERR, this, msg);
@@ -200,7 +203,7 @@ void FixMcgAdapt::setup(int vflag)
   if (comm->me == 0) {
     char line[400];
     int n = snprintf(line, sizeof line, "%s %s: constriction %s (%d triangles), width %g, ladder", style, id,
-                     mesh_id_.c_str(), constriction_.size(), width_);
+                     mesh_id_.c_str(), constriction_->size(), width_);
     for (int k = 0; k < ladder_.size() && n < (int)sizeof line - 20; ++k) n += snprintf(line + n, sizeof line - n, " %g", ladder_.level(k));
     if (coarsen_)
       snprintf(line + n, sizeof line - n, "; refine where N < %g, coarsen where N > %g", n_refine_, n_coarsen_);
@@ -231,12 +234,12 @@ mcg::AdaptDecision FixMcgAdapt::decide(int i)
   const double l = factor_->factor()[i];
   const double dp = factor_->primary_diameter(atom->type[i]);
   double lo = 0.0, hi = 0.0;
-  constriction_.bounds(atom->x[i], lo, hi);
+  constriction_->bounds(atom->x[i], lo, hi);
   const double d_ref = mcg::refine_distance(n_refine_, width_, l, dp);
   const double d_coa = mcg::coarsen_distance(n_coarsen_, width_, l, dp);
   const bool can_refine = ladder_.finer(l) > 0.0, can_coarsen = coarsen_ && ladder_.coarser(l) > 0.0;
   if (ladder_.is_level(l) && (!can_refine || lo >= d_ref) && (!can_coarsen || hi <= d_coa)) return {mcg::AdaptAction::Keep, l};
-  const double s = constriction_.distance(atom->x[i]);
+  const double s = constriction_->distance(atom->x[i]);
   mcg::AdaptDecision d = mcg::adapt_decision(ladder_, l, mcg::resolution_number(s, width_, l, dp), n_refine_, n_coarsen_);
   if (d.action == mcg::AdaptAction::Coarsen && (!coarsen_ || refined_by_zone(i, mcg::bundled_factor(l))))
     d.action = mcg::AdaptAction::Keep;

@@ -22,6 +22,7 @@ FixStyle(mcg/adapt,FixMcgAdapt)
 #ifndef LMP_FIX_MCG_ADAPT_H
 #define LMP_FIX_MCG_ADAPT_H
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,11 +30,16 @@ FixStyle(mcg/adapt,FixMcgAdapt)
 #include "fix_mcg_zone.h"
 #include "mcg_operations.h"
 
+namespace mcg {
+class Constriction;  // constriction.h (Eigen): only the .cpp needs it
+}
+
 namespace LAMMPS_NS {
 
 class FixMcgAdapt : public FixMcgZone {
  public:
   FixMcgAdapt(class LAMMPS *, int, char **);
+  ~FixMcgAdapt();
   void init();
   void setup(int);
   double max_rad(int type);
@@ -54,7 +60,7 @@ class FixMcgAdapt : public FixMcgZone {
 
   std::string mesh_id_;
   mcg::Ladder ladder_;
-  mcg::Constriction constriction_;
+  std::unique_ptr<mcg::Constriction> constriction_;  // read at setup
   double width_user_, width_;
   double n_refine_, n_coarsen_;
   bool coarsen_;  // 'coarsen no': refine only

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "adapt.h"
+#include "constriction.h"
 
 using namespace mcg;
 
