@@ -11,8 +11,9 @@ cost_small.csv for the estimate against the reduced reference in full flow, scal
 paper-size reference's grains), with the paper's numbers beside ours; the rows are the
 variants as the example runs them (neighbour style bin) unless a row of style multi is in the
 cost files (the conical example's MCG default), which then gives the cost; and the
-rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv; its t_n
-estimated as the conical one's, from the reduced slab's no CG in its cost_small.csv).
+rectangular hopper in the paper's box (validation/rectangular_hopper/paper.csv for the rates:
+the delta against the box's own no CG once that row has 0.3 s of discharge; cost_paper.csv
+for the cost protocol's t_n, both variants from their own state 0.1 s into the discharge).
 """
 import argparse
 import os
@@ -53,26 +54,30 @@ def table():
             r["label"], t, delta, float(r["paper_delta"]),
             ("%.2g" % float(c["entity_step_ratio"])) if c else "",
             ("<= %.2g" % float(c["t_n"])) if c else "", est, r["paper_t_norm"]))
-    # the rectangular hopper in the paper's box: no delta until its no-CG run exists; t_n
-    # estimated from the reduced slab's no CG in full flow (cost_small.csv), scaled to the box's
-    # grains (the primaries the MCG run holds)
+    # the rectangular hopper in the paper's box: the delta against its own no CG once that has
+    # run 0.3 s; t_n by the protocol (cost_paper.csv)
     rect_dir = os.path.join(ROOT, "validation", "rectangular_hopper")
     rect = os.path.join(rect_dir, "paper.csv")
-    rflow = read_variants(os.path.join(rect_dir, "cost_small.csv"))
+    rcost = read_variants(os.path.join(rect_dir, "cost_paper.csv"))
     if os.path.exists(rect):
-        for name, r in rows(rect).items():
+        runs = rows(rect)
+        ref = runs.get("nocg")
+        ref_ok = ref is not None and float(ref["t_discharged_s"]) >= 0.3
+        for name, r in runs.items():
             if name == "nocg":
                 continue
-            primaries = float(r["primaries_at_opening"])
-            est = "(no flowing reference yet)"
-            if name in rflow and "small_nocg" in rflow:
-                ref = float(rflow["small_nocg"]["cost_cpu_s_per_sim_s"]) * primaries / float(
-                    rflow["small_nocg"]["entities"])
-                est = "est. %.2g" % (float(rflow[name]["cost_cpu_s_per_sim_s"]) / ref)
-            out.append("| rectangular hopper: %s | %.2f s | (no CG in the box yet; %.3g kg/s against "
-                       "the paper's no CG %.2g) | %+.3f | %.2g (of no CG) | %s | |" % (
-                           r["label"], float(r["t_discharged_s"]), float(r["rate_kg_s"]), RECT_PAPER_RATE,
-                           RECT_PAPER_DELTA, float(r["entities_mean"]) / primaries, est))
+            rate = float(r["rate_kg_s"])
+            if ref_ok:
+                delta = "%+.3f" % (rate / float(ref["rate_kg_s"]) - 1.0)
+            else:
+                delta = "(no CG in the box still running; %.3g kg/s against the paper's no CG %.2g)" % (
+                    rate, RECT_PAPER_RATE)
+            c = rcost.get(name)
+            ent = ("%.3g" % float(c["entity_step_ratio"])) if c else "%.2g (of no CG)" % (
+                float(r["entities_mean"]) / float(r["primaries_at_opening"]))
+            out.append("| rectangular hopper: %s | %.2f s | %s | %+.3f | %s | %s | |" % (
+                r["label"], float(r["t_discharged_s"]), delta, RECT_PAPER_DELTA, ent,
+                ("%.3g" % float(c["t_n"])) if c else ""))
     return "\n".join(out)
 
 
