@@ -253,7 +253,7 @@ void FixMcgFactor::pre_force(int)
   if (neighbor->ago == 0 && !growth_unit_->active()) no_growers();
 }
 
-/* growth without hooke/cg (the pair model restores the growers' radii after each build):
+/* growth without hooke/cg or hertz/cg (the pair model restores the growers' radii after each build):
    an error as soon as something is shrunk (collective) */
 void FixMcgFactor::no_growers()
 {
@@ -261,7 +261,7 @@ void FixMcgFactor::no_growers()
   if (n > 0) {
     char msg[300];
     snprintf(msg, sizeof msg, "fix mcg/factor: %ld entities are below their regular size, but they grow only with "
-             "pair_style gran model hooke/cg (the pair's normal model is another)", (long)n);
+             "pair_style gran model hooke/cg or hertz/cg (the pair's normal model is another)", (long)n);
     error->all(FLERR, msg);
   }
 }
@@ -278,7 +278,7 @@ void FixMcgFactor::end_of_step()
 {
   if (growth_unit_->restore())
     error->all(FLERR, "fix mcg/factor: the pair style computed no forces after a neighbour build (growth's lists "
-                      "at the regular radii need the pair's hooke/cg model to give the radii back)");
+                      "at the regular radii need the pair's hooke/cg or hertz/cg model to give the radii back)");
   if (!growth_unit_->step()) return;
   comm->forward_comm_fix(this);
 }

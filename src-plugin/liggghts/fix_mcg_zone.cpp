@@ -101,7 +101,7 @@ void FixMcgZone::init()
   if (!factor_->growth_enabled())
     error->fix_error(FLERR, this, "needs growth of shrunk entities: add 'growth <threshold>' to fix mcg/factor");
   if (factor_->cg_models() == 0)
-    error->fix_error(FLERR, this, "needs a CG-aware contact model: 'model hooke/cg' in pair_style gran (and the walls)");
+    error->fix_error(FLERR, this, "needs a CG-aware contact model: 'model hooke/cg' or 'model hertz/cg' in pair_style gran (and the walls)");
   levels_checked_ = -1;
   if (target_ > 0.0) factor_->announce_level(target_);  // the time step is checked for it at setup
 }

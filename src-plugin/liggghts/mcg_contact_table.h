@@ -1,12 +1,16 @@
 /* liggghts-mcg: per-(factor pair, type pair) contact coefficients.  GPL-2.0-or-later.
 
    Owned by each CG-aware contact model instance (pair style or one wall fix). Reads the
-   primary-particle properties kn, kt, coefficientRestitution, coefficientFriction (fix
-   property/global, peratomtypepair), and builds the table of scaled coefficients for every
-   factor level known to fix mcg/factor, through physics/cg_scaling.h. The table is rebuilt
-   only when a level appears (levels_version), never per contact; then the shortest
-   collision time over every pair of levels present (mixed pairs and walls included) is
-   reported and the time step checked. */
+   primary-particle properties (fix property/global) its contact law needs: the linear
+   spring-dashpot of hooke/cg kn, kt (peratomtypepair), the Hertz contact of hertz/cg
+   youngsModulus, poissonsRatio (peratomtype), both coefficientRestitution and
+   coefficientFriction (peratomtypepair); the friction of tangential history/cg only the
+   friction coefficient. It builds the table of scaled coefficients for every factor level
+   known to fix mcg/factor, through physics/cg_scaling.h and physics/hertz_scaling.h. The
+   table is rebuilt only when a level appears (levels_version), never per contact; then the
+   shortest collision time over every pair of levels present (mixed pairs and walls included)
+   is reported and the time step checked (the Hertz contact's at the check velocity: its
+   duration falls as v^(-1/5)). */
 #ifndef MCG_CONTACT_TABLE_H
 #define MCG_CONTACT_TABLE_H
 
@@ -31,6 +35,8 @@
 #include "update.h"
 
 #include "cg_scaling.h"
+#include "growth.h"
+#include "hertz_scaling.h"
 #include "tolerances.h"
 
 namespace LIGGGHTS_MCG {
@@ -53,41 +59,33 @@ inline std::string model_caller(const char *model, LIGGGHTS::IContactHistorySetu
   return std::string(model) + (id ? std::string(" (wall, fix ") + id + ")" : std::string(" (wall)"));
 }
 
+/* what a table's owner evaluates: the linear spring-dashpot (hooke/cg), the Hertz contact
+   (hertz/cg), or only the friction coefficient (tangential history/cg) */
+enum class ContactLaw { Linear, Hertz, Friction };
+
 class ContactTable : protected Pointers {
  public:
   ContactTable(LAMMPS *lmp, bool is_wall) :
     Pointers(lmp), is_wall_(is_wall), report_(true), fix_(NULL), nt1_(0), nlev_(0), version_(-1),
-    scaling_(mcg::Scaling::Off), mixing_(mcg::Mixing::Restitution), dt_fraction_(0.1)
+    scaling_(mcg::Scaling::Off), mixing_(mcg::Mixing::Restitution), law_(ContactLaw::Linear), dt_fraction_(0.1),
+    v_check_(1.0)
   {}
 
   /* at init: read and check the primary properties; find the factor fix */
   void connect(PropertyRegistry &registry, mcg::Scaling s, double dt_fraction, const char *caller,
-               bool report = true, mcg::Mixing mixing = mcg::Mixing::Restitution, const char *wall_id = NULL)
+               bool report = true, mcg::Mixing mixing = mcg::Mixing::Restitution, const char *wall_id = NULL,
+               ContactLaw law = ContactLaw::Linear, double v_check = 1.0)
   {
     report_ = report;
     scaling_ = s;
     mixing_ = mixing;
+    law_ = law;
     dt_fraction_ = dt_fraction;
+    v_check_ = v_check;
     caller_ = caller;
     const int nt = registry.max_type();
     nt1_ = nt + 1;
-    FixPropertyGlobal *kn = property(registry, "kn", nt);
-    FixPropertyGlobal *kt = property(registry, "kt", nt);
-    FixPropertyGlobal *e = property(registry, "coefficientRestitution", nt);
-    FixPropertyGlobal *mu = property(registry, "coefficientFriction", nt);
-    primary_.assign(nt1_ * nt1_, mcg::ContactParams());
-    for (int i = 1; i <= nt; ++i)
-      for (int j = 1; j <= nt; ++j) {
-        mcg::ContactParams &p = primary_[i * nt1_ + j];
-        p.kn = kn->compute_array(i - 1, j - 1) / force->nktv2p;
-        p.kt = kt->compute_array(i - 1, j - 1) / force->nktv2p;
-        p.e = e->compute_array(i - 1, j - 1);
-        p.mu = mu->compute_array(i - 1, j - 1);
-        check(p.kn >= 0.0, "kn", i, j, p.kn, "a stiffness must be >= 0");
-        check(p.kt >= 0.0, "kt", i, j, p.kt, "a stiffness must be >= 0");
-        check(p.e > 0.0 && p.e <= 1.0, "coefficientRestitution", i, j, p.e, "it must lie in (0, 1]");
-        check(p.mu >= 0.0, "coefficientFriction", i, j, p.mu, "it must be >= 0");
-      }
+    read_primary(registry, nt);
 
     fix_ = static_cast<FixMcgFactor *>(modify->find_fix_style("mcg/factor", 0));
     if (!fix_ && scaling_ != mcg::Scaling::Off) {
@@ -97,7 +95,8 @@ class ContactTable : protected Pointers {
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
     }
-    if (fix_) fix_->register_cg_model(is_wall_, this, scaling_, wall_id);
+    // the normal model's table serves growth; the friction table of history/cg is its companion
+    if (fix_ && law_ != ContactLaw::Friction) fix_->register_cg_model(is_wall_, this, scaling_, wall_id);
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)
@@ -128,6 +127,45 @@ class ContactTable : protected Pointers {
     if (version_ != fix_->levels_version()) build();
     const int a = fix_->level()[i];
     return tab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
+  }
+
+  /* the Hertz coefficients of a particle-particle contact, of a contact with a wall (hertz/cg) */
+  inline const mcg::HertzCoeffs &hertz_pair(int itype, int jtype, int i, int j)
+  {
+    if (!fix_) return htab_[itype * nt1_ + jtype];
+    if (version_ != fix_->levels_version()) build();
+    const int *const lev = fix_->level();
+    return htab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
+  }
+  inline const mcg::HertzCoeffs &hertz_wall(int itype, int wtype, int i)
+  {
+    if (!fix_) return htab_[itype * nt1_ + wtype];
+    if (version_ != fix_->levels_version()) build();
+    const int a = fix_->level()[i];
+    return htab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
+  }
+
+  ContactLaw law() const { return law_; }
+
+  /* growth (fix mcg/factor): the work done on a contact of table key k (row + column) when a
+     sphere grows r -> r_new against a partner of radius rj (0: a wall) at centre distance
+     (wall: gap) dist, i.e. the change of the contact's elastic energy */
+  inline double growth_work(int k, double r, double r_new, double rj, double dist) const
+  {
+    if (law_ == ContactLaw::Hertz) return mcg::hertz_growth_work(htab_[k].Estar, r, r_new, rj, dist);
+    return mcg::growth_work(tab_[k].kn, r, r_new, rj, dist);
+  }
+
+  /* the duration of a contact of an entity (type, level a, mass m, regular radius r) with an
+     equal one: pi sqrt(m_eff / kn) (linear), the Hertz contact's at the check velocity */
+  double own_collision_time(int itype, int a, double m, double r)
+  {
+    if (law_ == ContactLaw::Hertz) {
+      const double Es = hertz_levels(itype, itype, a, a).Estar;
+      return Es > 0.0 ? mcg::hertz_collision_time(0.5 * m, 0.5 * r, Es, v_check_) : 0.0;
+    }
+    const double kn = kn_levels(itype, itype, a, a);
+    return kn > 0.0 ? M_PI * std::sqrt(0.5 * m / kn) : 0.0;
   }
 
   /* the pair style's pass begins: fix mcg/factor's growth restores the radii after a build */
@@ -161,6 +199,15 @@ class ContactTable : protected Pointers {
     return tab_[((a * nlev_ + b) * nt1_ + itype) * nt1_ + jtype].kn;
   }
 
+  /* the Hertz coefficients of a contact of types (itype, jtype) between levels a and b */
+  mcg::HertzCoeffs hertz_levels(int itype, int jtype, int a, int b)
+  {
+    if (fix_ && version_ != fix_->levels_version()) build();
+    if (!fix_) a = b = 0;
+    if (law_ != ContactLaw::Hertz || a >= nlev_ || b >= nlev_) return mcg::HertzCoeffs{0.0, 0.0, 0.0, 0.0};
+    return htab_[((a * nlev_ + b) * nt1_ + itype) * nt1_ + jtype];
+  }
+
   /* the same after refresh(), for levels a, b of entities present (no version check: for
      loops over many contacts) */
   inline double kn_current(int itype, int jtype, int a, int b) const
@@ -174,12 +221,63 @@ class ContactTable : protected Pointers {
   {
     return registry.getGlobalProperty(name, "property/global", "peratomtypepair", nt, nt, caller_);
   }
+  FixPropertyGlobal *per_type(PropertyRegistry &registry, const char *name, int nt)
+  {
+    return registry.getGlobalProperty(name, "property/global", "peratomtype", nt, 0, caller_);
+  }
+
+  /* the primary contact of every type pair, as the law reads it */
+  void read_primary(PropertyRegistry &registry, int nt)
+  {
+    FixPropertyGlobal *kn = law_ == ContactLaw::Linear ? property(registry, "kn", nt) : NULL;
+    FixPropertyGlobal *kt = law_ == ContactLaw::Linear ? property(registry, "kt", nt) : NULL;
+    FixPropertyGlobal *Y = law_ == ContactLaw::Hertz ? per_type(registry, "youngsModulus", nt) : NULL;
+    FixPropertyGlobal *nu = law_ == ContactLaw::Hertz ? per_type(registry, "poissonsRatio", nt) : NULL;
+    FixPropertyGlobal *e = law_ != ContactLaw::Friction ? property(registry, "coefficientRestitution", nt) : NULL;
+    FixPropertyGlobal *mu = property(registry, "coefficientFriction", nt);
+    if (Y)
+      for (int i = 1; i <= nt; ++i) {
+        const double y = Y->compute_vector(i - 1), v = nu->compute_vector(i - 1);
+        check(y > 0.0, "youngsModulus", i, 0, y, "a modulus must be > 0");
+        check(v > -1.0 && v < 0.5, "poissonsRatio", i, 0, v, "it must lie in (-1, 0.5)");
+      }
+    primary_.assign(nt1_ * nt1_, mcg::ContactParams());
+    hprimary_.assign(law_ == ContactLaw::Hertz ? nt1_ * nt1_ : 0, mcg::HertzPair());
+    for (int i = 1; i <= nt; ++i)
+      for (int j = 1; j <= nt; ++j) {
+        mcg::ContactParams &p = primary_[i * nt1_ + j];
+        if (kn) {
+          p.kn = kn->compute_array(i - 1, j - 1) / force->nktv2p;
+          p.kt = kt->compute_array(i - 1, j - 1) / force->nktv2p;
+          check(p.kn >= 0.0, "kn", i, j, p.kn, "a stiffness must be >= 0");
+          check(p.kt >= 0.0, "kt", i, j, p.kt, "a stiffness must be >= 0");
+        }
+        if (e) {
+          p.e = e->compute_array(i - 1, j - 1);
+          check(p.e > 0.0 && p.e <= 1.0, "coefficientRestitution", i, j, p.e, "it must lie in (0, 1]");
+        }
+        p.mu = mu->compute_array(i - 1, j - 1);
+        check(p.mu >= 0.0, "coefficientFriction", i, j, p.mu, "it must be >= 0");
+        if (Y) {  // LIGGGHTS' Yeff and Geff of the type pair, in force units
+          const double Yi = Y->compute_vector(i - 1), Yj = Y->compute_vector(j - 1);
+          const double vi = nu->compute_vector(i - 1), vj = nu->compute_vector(j - 1);
+          mcg::HertzPair &h = hprimary_[i * nt1_ + j];
+          h.Estar = mcg::effective_modulus(Yi, vi, Yj, vj) / force->nktv2p;
+          h.Gstar = mcg::effective_shear_modulus(Yi, vi, Yj, vj) / force->nktv2p;
+          h.e = p.e;
+          h.mu = p.mu;
+        }
+      }
+  }
 
   void check(bool ok, const char *name, int i, int j, double v, const char *why)
   {
     if (ok) return;
     char msg[300];
-    snprintf(msg, sizeof msg, "%s: property '%s' for types %d-%d is %g: %s", caller_, name, i, j, v, why);
+    if (j > 0)
+      snprintf(msg, sizeof msg, "%s: property '%s' for types %d-%d is %g: %s", caller_, name, i, j, v, why);
+    else
+      snprintf(msg, sizeof msg, "%s: property '%s' for type %d is %g: %s", caller_, name, i, v, why);
     error->all(FLERR, msg);
   }
 
@@ -193,15 +291,21 @@ class ContactTable : protected Pointers {
     }
     nlev_ = (int)f.size();
     tab_.resize((size_t)nlev_ * nlev_ * nt1_ * nt1_);
+    htab_.resize(law_ == ContactLaw::Hertz ? tab_.size() : 0);
     for (int a = 0; a < nlev_; ++a)
       for (int b = 0; b < nlev_; ++b)
         for (int i = 1; i < nt1_; ++i)
           for (int j = 1; j < nt1_; ++j) {
+            const size_t k = ((a * nlev_ + b) * nt1_ + i) * nt1_ + j;
+            if (law_ == ContactLaw::Hertz) {  // the friction in both tables: history/cg reads tab_
+              htab_[k] = mcg::hertz_coeffs(hprimary_[i * nt1_ + j], f[a], f[b], scaling_);
+              tab_[k] = mcg::ContactCoeffs{0.0, 0.0, htab_[k].mu, 0.0, 0.0};
+              continue;
+            }
             // params mixing needs the regular masses of both levels (the lightest present)
             const double ma = fix_ && !is_wall_ ? fix_->min_mass(i, a) : 0.0;
             const double mb = fix_ && !is_wall_ ? fix_->min_mass(j, b) : 0.0;
-            tab_[((a * nlev_ + b) * nt1_ + i) * nt1_ + j] =
-                mcg::mixed_coeffs(primary_[i * nt1_ + j], f[a], f[b], scaling_, mixing_, ma, mb);
+            tab_[k] = mcg::mixed_coeffs(primary_[i * nt1_ + j], f[a], f[b], scaling_, mixing_, ma, mb);
           }
     if (fix_ && report_) check_timestep(f);
   }
@@ -241,6 +345,15 @@ class ContactTable : protected Pointers {
             const double mj = is_wall_ ? mi : mass(j, b);
             if (mi <= 0.0 || mj <= 0.0) continue;
             const double meff = is_wall_ ? mi : mi * mj / (mi + mj);
+            if (law_ == ContactLaw::Hertz) {  // at the check velocity, the regular radii
+              const mcg::HertzCoeffs h = mcg::hertz_coeffs(hprimary_[i * nt1_ + j], f[a], f[b], scaling_);
+              if (h.Estar <= 0.0) continue;
+              const double ri = 0.5 * f[a] * fix_->primary_diameter(i), rj = 0.5 * f[b] * fix_->primary_diameter(j);
+              const double Rs = is_wall_ ? ri : mcg::effective_radius(ri, rj);
+              const double tc = mcg::hertz_collision_time(meff, Rs, h.Estar, v_check_);
+              if (amin < 0 || tc < tmin) { tmin = tc; amin = a; bmin = b; imin = i; jmin = j; }
+              continue;  // the Hertz dashpot stiffens with the overlap: no fixed ratio to check
+            }
             const mcg::ContactParams p = mcg::mixed_factor(primary_[i * nt1_ + j], f[a], f[b], scaling_);
             if (p.kn <= 0.0) continue;
             const double tc = mcg::undamped_collision_time(p.kn, meff);
@@ -263,8 +376,12 @@ class ContactTable : protected Pointers {
     char pairname[200];
     name_pair(pairname, sizeof pairname, f, amin, bmin, imin, jmin);
     char msg[400];
-    snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s (%s), dt/t_c = %.3g", caller_,
-             mcg::scaling_name(scaling_), tmin, pairname, dt / tmin);
+    if (law_ == ContactLaw::Hertz)
+      snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s at %g m/s (%s), dt/t_c = %.3g",
+               caller_, mcg::scaling_name(scaling_), tmin, v_check_, pairname, dt / tmin);
+    else
+      snprintf(msg, sizeof msg, "%s: scaling %s, shortest collision time %.4g s (%s), dt/t_c = %.3g", caller_,
+               mcg::scaling_name(scaling_), tmin, pairname, dt / tmin);
     mcg_log_line(screen, logfile, msg);
     if (mixing_ == mcg::Mixing::Params && !is_wall_ && nlev_ > 1) {
       snprintf(msg, sizeof msg, "%s: mixed-factor damping by the mean of the same-factor dampings (mixing params)",
@@ -296,10 +413,14 @@ class ContactTable : protected Pointers {
   int nt1_, nlev_, version_;
   mcg::Scaling scaling_;
   mcg::Mixing mixing_;
+  ContactLaw law_;
   double dt_fraction_;
+  double v_check_;  // the impact speed of the Hertz collision time checked [m/s]
   const char *caller_;
   std::vector<mcg::ContactParams> primary_;
+  std::vector<mcg::HertzPair> hprimary_;  // Hertz: per type pair
   std::vector<mcg::ContactCoeffs> tab_;
+  std::vector<mcg::HertzCoeffs> htab_;  // Hertz: per (factor pair, type pair), as tab_
 };
 
 }  // namespace LIGGGHTS_MCG

@@ -78,7 +78,7 @@ void Growth::init()
       FixWallGran *w = static_cast<FixWallGran *>(modify->fix[k]);
       if (!w->is_mesh_wall() && w->primitiveWall()) primitive_walls_.push_back(w->primitiveWall());
     }
-  // the radii are restored by the pair's contact model (hooke/cg) when it starts computing
+  // the radii are restored by the pair's contact model (hooke/cg, hertz/cg) when it starts computing
   // forces, after every fix's pre_force: every list of the build (the pair's, and those of
   // the walls, built in their fixes' pre_force in any order) is built at the regular radii
   active_ = factor_->pair_table() != nullptr;
@@ -118,13 +118,6 @@ bool Growth::restore()
   seconds_ += dt;
   collect_seconds_ += dt;
   return true;
-}
-
-/* normal stiffness of a contact between types and factor levels (the pair model's table) */
-double Growth::kn(int itype, int jtype, int li, int lj) const
-{
-  ContactTable *t = factor_->pair_table();
-  return t ? t->kn_levels(itype, jtype, li, lj) : 0.0;
 }
 
 bigint Growth::count_shrunk() const
@@ -171,15 +164,16 @@ void Growth::collect()
     // partner of its mass (levels, masses and the time step change only with a build)
     holder_.assign(ng, -1);  // atom indices: valid until the next build
     holder_tags_.resize(ng);
-    own_kn_.resize(ng);
+    own_key_.resize(ng);
     relax_step_.resize(ng);
     const int *const type = atom->type;
     const int *const level = factor_->level();
     for (size_t k = 0; k < ng; ++k) {
       const int i = growers_[k];
       grower_slot_[i] = (int)k;
-      own_kn_[k] = kn(type[i], type[i], level[i], level[i]);
-      const double tc = own_kn_[k] > 0.0 ? M_PI * std::sqrt(0.5 * atom->rmass[i] / own_kn_[k]) : 0.0;
+      ContactTable *const t = factor_->pair_table();
+      own_key_[k] = t ? t->row(type[i], level[i]) + t->column(type[i], level[i]) : 0;
+      const double tc = t ? t->own_collision_time(type[i], level[i], atom->rmass[i], regular_radius_[i]) : 0.0;
       relax_step_[k] = mcg::relax_rate(s_.rate, regular_radius_[i], update->dt, tc);
     }
     // the held ones carried over: any image of the neighbour will do (a look stops at it only
@@ -500,9 +494,10 @@ void Growth::grow(size_t k, int i, double r, double r_new, int nr, LookSums &sum
   const int krow = table ? table_row_[k] : 0;
   for (int c = 0; c < nr; ++c) {
     const Cand &cd = candidates_[c];
-    sum.work += mcg::growth_work(table ? table->kn_at(krow + table_col_[cd.j]) : 0.0, r, r_new, cd.rj, cd.d);
+    sum.work += table ? table->growth_work(krow + table_col_[cd.j], r, r_new, cd.rj, cd.d) : 0.0;
   }
-  for (double hh : wall_gaps_) sum.work += mcg::growth_work(own_kn_[k], r, r_new, 0.0, hh);
+  if (table)
+    for (double hh : wall_gaps_) sum.work += table->growth_work(own_key_[k], r, r_new, 0.0, hh);
   double *const w = atom->omega[0] + 3 * i;
   const double ke_rot = 0.2 * atom->rmass[i] * r * r * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   if (s_.keep_spin) {

@@ -8,9 +8,9 @@
    by growth, J). The owning fix sends the ghosts the new radii.
 
    The neighbour lists: every list is built with the shrunk atoms at their regular radii
-   (inflate() before the build, restore() when the pair style's hooke/cg model starts
+   (inflate() before the build, restore() when the pair style's hooke/cg or hertz/cg model starts
    computing forces), so a grower can never outgrow them and growth never asks for a build.
-   Growth therefore needs hooke/cg as the pair's normal model (active(): the pair's contact
+   Growth therefore needs hooke/cg or hertz/cg as the pair's normal model (active(): the pair's contact
    table is there); without it, a shrunk entity is an error.
 
    A look visits only each grower's near neighbours: those that may come within its reach
@@ -75,14 +75,14 @@ class Growth : protected Pointers {
   Growth(LAMMPS *lmp, FixMcgFactor *factor, const Settings &s);
 
   const Settings &settings() const { return s_; }
-  void init();  // the primitive walls of this run; whether the pair's model is hooke/cg
+  void init();  // the primitive walls of this run; whether the pair's model is a CG model
   /* lists at the regular radii: before a neighbour build (pre_neighbor), every shrunk local
      and ghost atom takes its regular radius; when the pair style starts computing forces
      (after every fix's pre_force, where the walls build their lists), restore() gives the
      radii back. A grower then never outgrows its lists. */
   void inflate();
   bool restore();  // true at the first call after a build (the same on every rank)
-  bool active() const { return active_; }  // this run: the pair's model is hooke/cg
+  bool active() const { return active_; }  // this run: the pair's model is hooke/cg or hertz/cg
   void collect();  // after a neighbour build: the local growers and their neighbours
   bigint count_shrunk() const;  // entities below their regular size, all ranks (collective)
   /* one growth step of every local grower; returns true when some rank grew (collective:
@@ -106,7 +106,6 @@ class Growth : protected Pointers {
  private:
   void collect_wall_neighbours();
   void contact_keys();
-  double kn(int itype, int jtype, int li, int lj) const;
   // the stages of a look (step()): its schedule, its inputs brought up to date, and per grower
   // the neighbours within reach, the walls, the growth itself or the neighbour that held it
   struct LookSums { double ratio = 0.0, work = 0.0, rot = 0.0; };  // rot: change of the rotational energy
@@ -130,7 +129,8 @@ class Growth : protected Pointers {
   std::vector<int> holder_;  // per grower: the neighbour that held it at its radius at its last look, or -1
   std::vector<std::pair<int, int> > holder_tags_;  // per grower: (its ID, that neighbour's ID) where holder_ >= 0
   std::vector<std::pair<int, int> > holder_tags_before_;  // collect's scratch: those pairs from before the build
-  std::vector<double> own_kn_, relax_step_;  // per grower: kn of its own contact; relax growth per step
+  std::vector<int> own_key_;  // per grower: the pair table's key of its contact with an equal entity (walls)
+  std::vector<double> relax_step_;  // per grower: relax growth per step
   std::vector<int> table_row_, table_col_;  // per grower, per local and ghost atom: the pair table's row, column
   int kversion_ = -2;  // the table's version they were taken for
   // the growers' near neighbours (local + ghost), grower k's in near_[near_start_[k] ..

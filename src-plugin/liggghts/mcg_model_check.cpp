@@ -49,11 +49,11 @@ void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
   Error *error = lmp->error;
   char msg[500];
   PairGran *pair = lmp->force->pair ? dynamic_cast<PairGran *>(lmp->force->pair_match("gran", 0)) : NULL;
-  if (pair && l > 0.0 && !pair->contact_match("normal", "hooke/cg")) {
+  if (pair && l > 0.0 && !pair->contact_match("normal", "hooke/cg") && !pair->contact_match("normal", "hertz/cg")) {
     snprintf(msg, sizeof msg,
              "fix mcg/factor: entities with CG factor %g are present, but pair_style gran's normal model is not "
-             "hooke/cg: their contacts would be computed unscaled (use 'model hooke/cg tangential history/cg "
-             "scaling l2|l3|sds|sds-fric')", l);
+             "hooke/cg or hertz/cg: their contacts would be computed unscaled (use 'model hooke/cg tangential "
+             "history/cg scaling l2|l3|sds|sds-fric', or 'model hertz/cg ...' for a Hertz material)", l);
     error->all(FLERR, msg);
   }
   if (pair && l > 0.0) check_sub_models(error, pair, "pair_style gran", l);
@@ -63,12 +63,12 @@ void check_contact_models(LAMMPS *lmp, const ModelLaws &laws, double l)
     if (strncmp(f->style, "wall/gran", 9) != 0) continue;
     FixWallGran *w = dynamic_cast<FixWallGran *>(f);
     if (!w) continue;
-    if (!w->contact_match("normal", "hooke/cg")) {
+    if (!w->contact_match("normal", "hooke/cg") && !w->contact_match("normal", "hertz/cg")) {
       if (l > 0.0) {
         snprintf(msg, sizeof msg,
                  "fix %s (%s): entities with CG factor %g are present, but this wall's normal model is not "
-                 "hooke/cg: their wall contacts would be computed unscaled (use 'model hooke/cg ... scaling' as "
-                 "the pair style does)", f->id, f->style, l);
+                 "hooke/cg or hertz/cg: their wall contacts would be computed unscaled (use 'model hooke/cg ... "
+                 "scaling' or 'model hertz/cg ... scaling' as the pair style does)", f->id, f->style, l);
         error->all(FLERR, msg);
       }
       continue;

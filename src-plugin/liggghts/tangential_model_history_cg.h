@@ -3,7 +3,7 @@
 
    ... tangential history/cg
 
-   The tangential spring kt and damping gamma_t come from the normal model (hooke/cg); the
+   The tangential spring kt and damping gamma_t come from the normal model (hooke/cg, hertz/cg); the
    Coulomb limit caps the spring force and the dashpot acts while sticking, as in LIGGGHTS'
    'history' (capping spring and dashpot together, a literal reading of the paper's eq. 4,
    broke momentum conservation in tests with contacts across periodic boundaries, where
@@ -45,7 +45,8 @@ class TangentialModel<TANGENTIAL_HISTORY_CG> : public TangentialModelBase {
 
   inline void connectToProperties(PropertyRegistry &registry)
   {
-    table_.connect(registry, scaling_, 1.0, caller_.c_str(), false);
+    table_.connect(registry, scaling_, 1.0, caller_.c_str(), false, mcg::Mixing::Restitution, NULL,
+                   LIGGGHTS_MCG::ContactLaw::Friction);
   }
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)

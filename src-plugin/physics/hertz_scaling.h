@@ -112,6 +112,53 @@ inline double hertz_collision_time(double mstar, double Rstar, double Estar, dou
   return 2.0 * I * hertz_max_overlap(mstar, Rstar, Estar, v) / v;
 }
 
+
+/* ---- what the hertz/cg contact model evaluates per step, per (type pair, factor pair) */
+
+/* a type pair's primary contact: E* and G* formed from both types' E and nu (as LIGGGHTS'
+   Yeff and Geff), its restitution and friction */
+struct HertzPair {
+  double Estar = 0.0, Gstar = 0.0, e = 1.0, mu = 0.0;
+};
+
+/* per contact: S_n = 2 Estar sqrt(R* delta), S_t = 8 Gstar sqrt(R* delta),
+   gamma_{n,t} = damp sqrt(S_{n,t} m*) with damp = 2 sqrt(5/6) zeta(e) = -2 sqrt(5/6) beta */
+struct HertzCoeffs {
+  double Estar, Gstar, mu, damp;
+};
+
+/* the coefficients of a contact of factors la and lb: the moduli scaled by the law (the mean
+   of the two same-factor moduli for a mixed pair, which is E* formed from the mean moduli: E*
+   is homogeneous of degree one in the two bodies' E), restitution and friction as the linear
+   laws (mixed: the means) */
+inline HertzCoeffs hertz_coeffs(const HertzPair &p, double la, double lb, Scaling s)
+{
+  const double fa = modulus_factor(la, s), fb = modulus_factor(lb, s);
+  const double f = la == lb ? fa : 0.5 * (fa + fb);
+  ContactParams lin;  // restitution and friction scale as under the linear laws
+  lin.e = p.e;
+  lin.mu = p.mu;
+  const ContactParams m = mixed_factor(lin, la, lb, s);
+  return HertzCoeffs{p.Estar * f, p.Gstar * f, m.mu, 2.0 * std::sqrt(5.0 / 6.0) * damping_ratio(m.e)};
+}
+
+/* the elastic energy of a Hertz contact at overlap delta: (8/15) E* sqrt(R*) delta^(5/2) */
+inline double hertz_energy(double Estar, double Rstar, double delta)
+{
+  if (delta <= 0.0) return 0.0;
+  return 8.0 / 15.0 * Estar * std::sqrt(Rstar) * delta * delta * std::sqrt(delta);
+}
+
+/* the work growth does on a Hertz contact when a sphere grows r -> r_new against a partner of
+   radius rj (0: a wall, R* = r) at centre distance (wall: gap) dist: the change of the
+   contact's elastic energy, the effective radius changing with r */
+inline double hertz_growth_work(double Estar, double r, double r_new, double rj, double dist)
+{
+  const double d0 = r + rj - dist, d1 = r_new + rj - dist;
+  const double R0 = rj > 0.0 ? effective_radius(r, rj) : r, R1 = rj > 0.0 ? effective_radius(r_new, rj) : r_new;
+  return hertz_energy(Estar, R1, d1) - hertz_energy(Estar, R0, d0);
+}
+
 }  // namespace mcg
 
 #endif

@@ -239,10 +239,10 @@ class BadInput(unittest.TestCase):
                 "fix m7 all property/global gammat peratomtypepair 2 1 1 1 1\n"
         s = base().replace("model hooke/cg tangential history/cg rolling_friction cdt scaling l2\npair_coeff",
                            "model hooke/stiffness tangential history rolling_friction cdt\npair_coeff") + stock
-        self.fails(s + self.TWO_GRAINS, "pair_style gran's normal model is not hooke/cg", "factor 4", "unscaled")
+        self.fails(s + self.TWO_GRAINS, "pair_style gran's normal model is not hooke/cg or hertz/cg", "factor 4", "unscaled")
         s = base().replace("model hooke/cg tangential history/cg rolling_friction cdt primitive type 2 zplane 0.0 scaling l2",
                            "model hooke/stiffness tangential history rolling_friction cdt primitive type 2 zplane 0.0") + stock
-        self.fails(s + self.TWO_GRAINS, "fix floor (wall/gran)", "normal model is not hooke/cg", "factor 4")
+        self.fails(s + self.TWO_GRAINS, "fix floor (wall/gran)", "normal model is not hooke/cg or hertz/cg", "factor 4")
 
     def test_wall_law_differs_from_pair(self):
         # breaks caught: pair scaling l2 with wall scaling l3 (the doc says they must agree)

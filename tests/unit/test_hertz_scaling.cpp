@@ -81,3 +81,55 @@ TEST(Hertz, ScalingLawsKeepWhatTheySay)
   EXPECT_NEAR(m14.E, 0.5 * (1.0 + 32.0) * P.E, 1e-9 * m14.E);
   EXPECT_NEAR(effective_radius(RP, 4 * RP), 0.8 * RP, 1e-18);
 }
+
+/* The per-contact coefficients that hertz/cg's table holds for every factor pair, against a
+   direct evaluation of the rules. Break caught: a mixed pair's modulus from the product (or
+   the larger) of the two factors, the damping without LIGGGHTS' 2 sqrt(5/6), the restitution
+   of sds taken at the primary value */
+TEST(Hertz, PerLevelCoefficientsAreTheRulesEvaluated)
+{
+  const HertzPair p{2.0e6, 0.8e6, 0.8, 0.4};
+  const Scaling laws[] = {Scaling::L2, Scaling::L3, Scaling::SDS, Scaling::SDSFric};
+  const double levels[] = {1.0, std::cbrt(2.0), 2.0, 4.0};
+  for (Scaling s : laws)
+    for (double la : levels)
+      for (double lb : levels) {
+        const bool l25 = s != Scaling::L2;
+        const double fa = l25 ? std::pow(la, 2.5) : 1.0, fb = l25 ? std::pow(lb, 2.5) : 1.0;
+        const bool sds = s == Scaling::SDS || s == Scaling::SDSFric;
+        const double ea = sds ? std::pow(p.e, std::pow(la, 1.5)) : p.e, eb = sds ? std::pow(p.e, std::pow(lb, 1.5)) : p.e;
+        const double e = 0.5 * (ea + eb);
+        const double mua = s == Scaling::SDSFric ? p.mu / std::sqrt(la) : p.mu;
+        const double mub = s == Scaling::SDSFric ? p.mu / std::sqrt(lb) : p.mu;
+        const double zeta = -std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI);
+        const HertzCoeffs c = hertz_coeffs(p, la, lb, s);
+        EXPECT_NEAR(c.Estar, 0.5 * (fa + fb) * p.Estar, 1e-12 * c.Estar) << la << " " << lb;
+        EXPECT_NEAR(c.Gstar, 0.5 * (fa + fb) * p.Gstar, 1e-12 * c.Gstar) << la << " " << lb;
+        EXPECT_NEAR(c.mu, 0.5 * (mua + mub), 1e-12);
+        EXPECT_NEAR(c.damp, 2.0 * std::sqrt(5.0 / 6.0) * zeta, 1e-12) << la << " " << lb;
+      }
+}
+
+/* Growth's work on a Hertz contact is the change of its elastic energy, R* changing with the
+   growing radius: the integral of F d(overlap) along the growth path, evaluated here by
+   quadrature. Break caught: R* held at the start radius, the linear (kn/2) delta^2 form */
+TEST(Hertz, GrowthWorkIsTheEnergyChange)
+{
+  const double Es = 3.0e6, rj = 0.6e-3, dist = 1.05e-3, r0 = 0.46e-3, r1 = 0.5e-3;
+  for (double partner : {rj, 0.0}) {
+    const double d = partner > 0.0 ? dist : 0.43e-3;  // a wall: the gap
+    double w = 0.0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {  // midpoint rule over the radius; d(overlap) = dr
+      const double r = r0 + (k + 0.5) * (r1 - r0) / n, ov = r + partner - d;
+      const double Rs = partner > 0.0 ? r * partner / (r + partner) : r;
+      if (ov > 0.0) {
+        // F = (4/3) E* sqrt(R*) ov^1.5, plus the energy change from R* at fixed overlap
+        const double dRs = partner > 0.0 ? partner * partner / ((r + partner) * (r + partner)) : 1.0;
+        w += (4.0 / 3.0 * Es * std::sqrt(Rs) * ov * std::sqrt(ov) +
+              8.0 / 15.0 * Es * 0.5 / std::sqrt(Rs) * dRs * ov * ov * std::sqrt(ov)) * (r1 - r0) / n;
+      }
+    }
+    EXPECT_NEAR(hertz_growth_work(Es, r0, r1, partner, d) / w, 1.0, 1e-6) << "partner " << partner;
+  }
+}
