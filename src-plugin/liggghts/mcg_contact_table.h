@@ -35,6 +35,7 @@
 #include "update.h"
 
 #include "cg_scaling.h"
+#include "cohesion_scaling.h"
 #include "growth.h"
 #include "hertz_scaling.h"
 #include "tolerances.h"
@@ -60,8 +61,9 @@ inline std::string model_caller(const char *model, LIGGGHTS::IContactHistorySetu
 }
 
 /* what a table's owner evaluates: the linear spring-dashpot (hooke/cg), the Hertz contact
-   (hertz/cg), or only the friction coefficient (tangential history/cg) */
-enum class ContactLaw { Linear, Hertz, Friction };
+   (hertz/cg), only the friction coefficient (tangential history/cg), or only the cohesion
+   energy density (cohesion sjkr/cg) */
+enum class ContactLaw { Linear, Hertz, Friction, Cohesion };
 
 class ContactTable : protected Pointers {
  public:
@@ -95,8 +97,9 @@ class ContactTable : protected Pointers {
                "before the pair style / wall", caller_, mcg::scaling_name(scaling_));
       error->all(FLERR, msg);
     }
-    // the normal model's table serves growth; the friction table of history/cg is its companion
-    if (fix_ && law_ != ContactLaw::Friction) fix_->register_cg_model(is_wall_, this, scaling_, wall_id);
+    // the normal model's table serves growth; the tables of history/cg and sjkr/cg are companions
+    if (fix_ && (law_ == ContactLaw::Linear || law_ == ContactLaw::Hertz))
+      fix_->register_cg_model(is_wall_, this, scaling_, wall_id);
     if (fix_ && scaling_ == mcg::Scaling::Off) {
       fix_->require_unit_factor(caller_);  // checked again whenever a level appears
       for (int a = 0; a < fix_->levels().size(); ++a)
@@ -146,6 +149,22 @@ class ContactTable : protected Pointers {
   }
 
   ContactLaw law() const { return law_; }
+
+  /* the cohesion energy density of a contact, of a contact with a wall (sjkr/cg) */
+  inline double cohesion_pair(int itype, int jtype, int i, int j)
+  {
+    if (!fix_) return ctab_[itype * nt1_ + jtype];
+    if (version_ != fix_->levels_version()) build();
+    const int *const lev = fix_->level();
+    return ctab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
+  }
+  inline double cohesion_wall(int itype, int wtype, int i)
+  {
+    if (!fix_) return ctab_[itype * nt1_ + wtype];
+    if (version_ != fix_->levels_version()) build();
+    const int a = fix_->level()[i];
+    return ctab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
+  }
 
   /* growth (fix mcg/factor): the work done on a contact of table key k (row + column) when a
      sphere grows r -> r_new against a partner of radius rj (0: a wall) at centre distance
@@ -229,6 +248,17 @@ class ContactTable : protected Pointers {
   /* the primary contact of every type pair, as the law reads it */
   void read_primary(PropertyRegistry &registry, int nt)
   {
+    if (law_ == ContactLaw::Cohesion) {
+      FixPropertyGlobal *k = property(registry, "cohesionEnergyDensity", nt);
+      cprimary_.assign(nt1_ * nt1_, 0.0);
+      for (int i = 1; i <= nt; ++i)
+        for (int j = 1; j <= nt; ++j) {
+          const double v = k->compute_array(i - 1, j - 1);
+          check(v >= 0.0, "cohesionEnergyDensity", i, j, v, "an energy density must be >= 0");
+          cprimary_[i * nt1_ + j] = v / force->nktv2p;
+        }
+      return;
+    }
     FixPropertyGlobal *kn = law_ == ContactLaw::Linear ? property(registry, "kn", nt) : NULL;
     FixPropertyGlobal *kt = law_ == ContactLaw::Linear ? property(registry, "kt", nt) : NULL;
     FixPropertyGlobal *Y = law_ == ContactLaw::Hertz ? per_type(registry, "youngsModulus", nt) : NULL;
@@ -292,11 +322,16 @@ class ContactTable : protected Pointers {
     nlev_ = (int)f.size();
     tab_.resize((size_t)nlev_ * nlev_ * nt1_ * nt1_);
     htab_.resize(law_ == ContactLaw::Hertz ? tab_.size() : 0);
+    ctab_.resize(law_ == ContactLaw::Cohesion ? tab_.size() : 0);
     for (int a = 0; a < nlev_; ++a)
       for (int b = 0; b < nlev_; ++b)
         for (int i = 1; i < nt1_; ++i)
           for (int j = 1; j < nt1_; ++j) {
             const size_t k = ((a * nlev_ + b) * nt1_ + i) * nt1_ + j;
+            if (law_ == ContactLaw::Cohesion) {
+              ctab_[k] = mcg::cohesion_density(cprimary_[i * nt1_ + j], f[a], f[b], scaling_);
+              continue;
+            }
             if (law_ == ContactLaw::Hertz) {  // the friction in both tables: history/cg reads tab_
               htab_[k] = mcg::hertz_coeffs(hprimary_[i * nt1_ + j], f[a], f[b], scaling_);
               tab_[k] = mcg::ContactCoeffs{0.0, 0.0, htab_[k].mu, 0.0, 0.0};
@@ -421,6 +456,7 @@ class ContactTable : protected Pointers {
   std::vector<mcg::HertzPair> hprimary_;  // Hertz: per type pair
   std::vector<mcg::ContactCoeffs> tab_;
   std::vector<mcg::HertzCoeffs> htab_;  // Hertz: per (factor pair, type pair), as tab_
+  std::vector<double> cprimary_, ctab_;  // Cohesion: energy density per type pair; per (factor pair, type pair)
 };
 
 }  // namespace LIGGGHTS_MCG

@@ -17,17 +17,19 @@ namespace LIGGGHTS_MCG {
 using namespace LAMMPS_NS;
 
 namespace {
-/* the sub-models whose scaling with the CG factor this package states: cohesion off, rolling
-   friction off or cdt (its torque mu_r R F_n scales with the scaled normal force and the
-   actual radius), the default surface; anything else would act on coarse grains unscaled */
+/* the sub-models whose scaling with the CG factor this package states: cohesion off or
+   sjkr/cg (its energy density from the per-level table), rolling friction off, cdt or epsd2
+   (cdt's torque mu_r R F_n and epsd2's spring k_t R^2 and limit mu_r R F_n follow the scaled
+   normal model and the actual radius), the default surface; anything else would act on coarse
+   grains unscaled */
 template <class Model>
 void check_sub_models(Error *error, Model *m, const char *who, double l)
 {
   struct Allowed {
     const char *type, *what, *names[3];
   };
-  const Allowed allowed[] = {{"cohesion", "cohesion model", {"off", NULL, NULL}},
-                             {"rolling_friction", "rolling-friction model", {"off", "cdt", NULL}},
+  const Allowed allowed[] = {{"cohesion", "cohesion model", {"off", "sjkr/cg", NULL}},
+                             {"rolling_friction", "rolling-friction model", {"off", "cdt", "epsd2"}},
                              {"surface", "surface model", {"default", NULL, NULL}}};
   for (const Allowed &a : allowed) {
     bool ok = false;
@@ -37,8 +39,9 @@ void check_sub_models(Error *error, Model *m, const char *who, double l)
     char msg[800];
     snprintf(msg, sizeof msg,
              "%.200s: entities with CG factor %g are present, but its %s has no stated scaling with the CG factor "
-             "(supported: %s%s%s): it would act on coarse grains unscaled; remove it or use only entities of factor 1",
-             who, l, a.what, a.names[0], a.names[1] ? ", " : "", a.names[1] ? a.names[1] : "");
+             "(supported: %s%s%s%s%s): it would act on coarse grains unscaled; remove it or use only entities of "
+             "factor 1", who, l, a.what, a.names[0], a.names[1] ? ", " : "", a.names[1] ? a.names[1] : "",
+             a.names[2] ? ", " : "", a.names[2] ? a.names[2] : "");
     error->all(FLERR, msg);
   }
 }

@@ -266,16 +266,16 @@ class BadInput(unittest.TestCase):
         self.fails(s + "run 1\n", "mcg/factor", "atom 1", "diameter 1 m", "larger than the box", "set ... diameter")
 
     def test_sub_models_without_a_scaling(self):
-        # cohesion, rolling epsd2 and a non-default surface have no stated CG scaling: with a
-        # grain of factor 2 they are refused, naming the command (break caught: the check
-        # removed, the run goes on with the cohesion and the rolling spring unscaled)
+        # stock cohesion sjkr has no stated CG scaling (sjkr/cg has): with a grain of factor 2
+        # it is refused, naming the command (break caught: the check removed, the run goes on
+        # with the cohesion unscaled); rolling epsd2 follows the scaled normal model and runs
         big = "create_atoms 1 single 0.005 0.005 0.005 units box\nset atom 1 diameter 0.002 density 2500\nrun 0\n"
         coh = "fix  m6 all property/global cohesionEnergyDensity peratomtypepair 2 1000 1000 1000 1000\n"
         pair = "model hooke/cg tangential history/cg rolling_friction cdt scaling l2\npair_coeff"
         self.fails(base().replace(pair, pair.replace("history/cg rolling", "history/cg cohesion sjkr rolling")) + coh + big,
-                   "pair_style gran", "factor 2", "cohesion model has no stated scaling", "supported: off")
-        self.fails(base().replace(pair, pair.replace("cdt", "epsd2")) + big,
-                   "pair_style gran", "rolling-friction model has no stated scaling", "supported: off, cdt")
+                   "pair_style gran", "factor 2", "cohesion model has no stated scaling", "supported: off, sjkr/cg")
+        _, out = H.run(base().replace(pair, pair.replace("cdt", "epsd2")) + big)
+        self.assertNotIn("ERROR", out)
         wall = "history/cg rolling_friction cdt primitive type 2 zplane 0.0"
         self.fails(base().replace(wall, "history/cg cohesion sjkr rolling_friction cdt primitive type 2 zplane 0.0") + coh + big,
                    "fix floor (wall/gran)", "cohesion model has no stated scaling")
