@@ -5,12 +5,15 @@
   scripts/bench/bench.py model   stock hooke/stiffness+history+cdt vs hooke/cg (l = 1), project build
   scripts/bench/bench.py levels  stock hooke/stiffness+history+cdt vs hooke/cg with four factor levels
                                  present (1, 2, 4, 8 on the same spheres: mixed-factor table lookups)
+  scripts/bench/bench.py hertz   stock hertz+history+cdt vs hertz/cg (l = 1)
+  scripts/bench/bench.py hertzlevels  stock hertz+history+cdt vs hertz/cg with four factor levels present
   scripts/bench/bench.py mcg     hooke/cg vs hooke/cg + MCG growth + empty refinement/coarsening zones
   scripts/bench/bench.py growth  a settled bed refined from factor 2 toward 1 while timed: growth rule
                                  threshold vs relax, with the share of the run spent in growth
   options: --reps N (default 3, interleaved), --nsteps N, --lx L, --np N
 
-Prints the 'Loop time' of the timed run of every repetition, the medians and their ratio.
+Prints the 'Loop time' of the timed run of every repetition, the medians and their ratio, and the
+ratio of the fastest repetitions (noise on a shared host only adds time).
 """
 import argparse
 import os
@@ -32,7 +35,8 @@ except ImportError:  # scripts/setup makes .venv know scripts/mcgtools
 
 def loop_time(binary, model, args, extra=()):
     wd = tempfile.mkdtemp(prefix="mcgbench-")
-    for f in ("in.bench", "in.model.stock", "in.model.cg", "in.model.mcgempty", "in.model.growth"):
+    for f in ("in.bench", "in.model.stock", "in.model.cg", "in.model.mcgempty", "in.model.growth", "in.model.hertz",
+              "in.model.hertzcg"):
         os.symlink(os.path.join(HERE, f), os.path.join(wd, f))
     cmd = [binary, "-in", "in.bench", "-echo", "none", "-var", "model", model,
            "-var", "nsteps", str(args.nsteps), "-var", "lx", str(args.lx)] + list(extra)
@@ -53,7 +57,7 @@ def loop_time(binary, model, args, extra=()):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["build", "model", "levels", "mcg", "growth"])
+    ap.add_argument("what", choices=["build", "model", "levels", "hertz", "hertzlevels", "mcg", "growth"])
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--nsteps", type=int, default=4000)
     ap.add_argument("--lx", type=float, default=0.03)
@@ -66,6 +70,10 @@ def main():
         cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg l=1", args.bin, "cg")]
     elif args.what == "levels":
         cases = [("stock hooke/stiffness", args.bin, "stock"), ("hooke/cg 4 levels", args.bin, "cg", ("-var", "levels", "1"))]
+    elif args.what == "hertz":
+        cases = [("stock hertz", args.bin, "hertz"), ("hertz/cg l=1", args.bin, "hertzcg")]
+    elif args.what == "hertzlevels":
+        cases = [("stock hertz", args.bin, "hertz"), ("hertz/cg 4 levels", args.bin, "hertzcg", ("-var", "levels", "1"))]
     elif args.what == "mcg":
         cases = [("hooke/cg l=1", args.bin, "cg"), ("hooke/cg + idle MCG", args.bin, "mcgempty")]
     else:
@@ -84,6 +92,9 @@ def main():
     print("median %-26s %8.3f s" % (cases[0][0], base))
     print("median %-26s %8.3f s" % (cases[1][0], new))
     print("RATIO %s / %s = %.3f" % (cases[1][0], cases[0][0], new / base))
+    # noise on a shared host only adds time: the fastest repetitions bound the ratio too
+    print("ratio of the fastest repetitions = %.3f (spread of the reference %.3f-%.3f s)"
+          % (min(res[cases[1][0]]) / min(res[cases[0][0]]), min(res[cases[0][0]]), max(res[cases[0][0]])))
 
 
 if __name__ == "__main__":
