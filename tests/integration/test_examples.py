@@ -67,6 +67,7 @@ class RectangularHopper(unittest.TestCase):
 
     def test_parameter_check(self):
         for var, msg in [(("mode", "foo"), "mode.foo.in"),
+                         (("model", "foo"), "model.foo.in"),
                          (("mode", "cg", "l", "12"), "do not pass"),
                          (("mode", "mcg", "z1", "0.01", "z2", "0.02"), "z2 < z1"),
                          (("mode", "mcg", "z1", "0.5"), "above the fill height")]:
@@ -76,6 +77,18 @@ class RectangularHopper(unittest.TestCase):
                 self.assertNotIn("Setting up run", text)
         _, text = hopper("mode", "cg", "l", "6", "tend", "0.001", timeout=600)
         self.assertIn("expect choking", text)
+
+    def test_hertz_material(self):
+        # -var model hertz: hertz/cg with E 2.5e7 Pa, nu 0.3; the first table's shortest
+        # contact is the factor-4 pair, whose Hertz collision time at 1 m/s is reported
+        _, text = hopper("model", "hertz", "tfill", "0.005", "tend", "0.0005", timeout=300)
+        line = [x for x in text.splitlines() if x.startswith("model hertz/cg: scaling l2, shortest")][0]
+        d, v = 0.004, 1.0
+        m = 2500.0 * math.pi / 6 * d ** 3 / 2
+        es = 2.5e7 / (2 * (1 - 0.3 ** 2))
+        tc = 2.0 * 1.4716 * (15 * m * v * v / (16 * es * math.sqrt(d / 4))) ** 0.4 / v
+        self.assertIn("(factors 4 / 4, types 1-1)", line)
+        self.assertAlmostEqual(float(line.split("collision time")[1].split()[0]) / tc, 1.0, delta=2e-3)
 
 
 class MixedBed(unittest.TestCase):
