@@ -141,6 +141,27 @@ class Cohesion(unittest.TestCase):
         self.assertAlmostEqual(pull["l2", 2.0] / pull["l2", 1.0], 4.0, delta=0.02)
         self.assertAlmostEqual(pull["l3", 2.0] / pull["l3", 1.0], 8.0, delta=0.04)
 
+    def test_scaling_off_is_stock_sjkr(self):
+        # sjkr/cg with scaling off and every factor 1 gives stock sjkr's force, bit for bit
+        deltas = [1e-6, 1e-5, 3e-5]
+        cg, _ = static_forces("off", "hertz/cg", 1.0, 1.0, deltas)
+        s = header("off", "hertz/cg").replace("model hertz/cg tangential history/cg cohesion sjkr/cg  scaling off",
+                                              "model hertz tangential history cohesion sjkr")
+        self.assertIn("model hertz tangential history cohesion sjkr\n", s)
+        r = DP / 2
+        for k, d in enumerate(deltas):
+            s += ("create_atoms 1 single 0 {y} 0 units box\nset atom {i} diameter {dd} density {rho}\n"
+                  "create_atoms 1 single {x} {y} 0 units box\nset atom {j} diameter {dd} density {rho}\n").format(
+                y=0.006 * k, x=2 * r - d, i=2 * k + 1, j=2 * k + 2, dd=DP, rho=RHO)
+        s += "dump d all custom 1 forces.txt id fx\ndump_modify d format \"%d %.16g\"\nrun 0\n"
+        wd, _ = H.run(s)
+        fx = dump_fx(os.path.join(wd, "forces.txt"))
+        self.assertEqual(cg, [-fx[2 * k + 2] for k in range(len(deltas))])
+        # and the cohesion is there: at the smallest overlap it takes about a quarter off the repulsion
+        el = 4.0 / 3.0 * YM / (2 * (1 - NU * NU)) * math.sqrt(r / 2 * deltas[0]) * deltas[0]
+        self.assertGreater((-cg[0]) / el, 0.6)
+        self.assertLess((-cg[0]) / el, 0.9)
+
     def test_wall(self):
         # a grain of factor 2 pressed on a cohesive wall: k_l pi (R^2 - h^2) - F_elastic, its own factor
         for law in ("l2", "l3"):
