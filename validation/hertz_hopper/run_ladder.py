@@ -33,6 +33,10 @@ VARIANTS = [
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2", **HERTZ), 2.0, 2.0),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4", **HERTZ), 4.0, 4.0),
     L.Variant("mcg421", "MCG 4/2/1", dict(mode="mcg", l="4", **HERTZ), 1.0, 4.0, seeds=SEEDS),
+    # the growth cap at the paper's threshold, 1.5 % of the diameter: under this material the bed's
+    # resting overlaps near the slot reach the default cap (0.1 %), which then holds the growers
+    L.Variant("mcg421_thr15", "MCG 4/2/1, cap 1.5%", dict(mode="mcg", l="4", thr="0.015", **HERTZ), 1.0, 4.0,
+              seeds=SEEDS[:1]),
     L.Variant("nocg_coh", "no CG, cohesive", dict(mode="nocg", **COH), 1.0, 1.0, main=False),
     L.Variant("cg2_coh", "CG l=2, cohesive", dict(mode="cg", l="2", **COH), 2.0, 2.0, main=False),
     L.Variant("cg4_coh", "CG l=4, cohesive", dict(mode="cg", l="4", **COH), 4.0, 4.0, main=False),
