@@ -41,6 +41,8 @@ VARIANTS = [
     L.Variant("cg2_coh", "CG l=2, cohesive", dict(mode="cg", l="2", **COH), 2.0, 2.0, main=False),
     L.Variant("cg4_coh", "CG l=4, cohesive", dict(mode="cg", l="4", **COH), 4.0, 4.0, main=False),
     L.Variant("mcg421_coh", "MCG 4/2/1, cohesive", dict(mode="mcg", l="4", **COH), 1.0, 4.0, main=False),
+    L.Variant("mcg421_coh_thr15", "MCG 4/2/1, cohesive, cap 1.5%", dict(mode="mcg", l="4", thr="0.015", **COH), 1.0,
+              4.0, main=False),
 ]
 
 CASE = L.Case(HERE, "rectangular_hopper", "in.rectangular_hopper", VARIANTS,
