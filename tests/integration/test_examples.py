@@ -67,7 +67,7 @@ class RectangularHopper(unittest.TestCase):
 
     def test_parameter_check(self):
         for var, msg in [(("mode", "foo"), "mode.foo.in"),
-                         (("model", "foo"), "model.foo.in"),
+                         (("model", "foo"), "model.foo.defaults.in"),
                          (("mode", "cg", "l", "12"), "do not pass"),
                          (("mode", "mcg", "z1", "0.01", "z2", "0.02"), "z2 < z1"),
                          (("mode", "mcg", "z1", "0.5"), "above the fill height")]:
