@@ -63,20 +63,7 @@ class CohesionModel<COHESION_SJKR_CG> : public CohesionModelBase {
     if (tangential_reduce_) sidata.Fn += Fn_coh;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_COHESION_MODEL;
 
-    if (sidata.is_wall) {
-      const double F = Fn_coh * sidata.area_ratio;
-      i_forces.delta_F[0] += F * sidata.en[0];
-      i_forces.delta_F[1] += F * sidata.en[1];
-      i_forces.delta_F[2] += F * sidata.en[2];
-    } else {
-      const double fx = Fn_coh * sidata.en[0], fy = Fn_coh * sidata.en[1], fz = Fn_coh * sidata.en[2];
-      i_forces.delta_F[0] += fx;
-      i_forces.delta_F[1] += fy;
-      i_forces.delta_F[2] += fz;
-      j_forces.delta_F[0] -= fx;
-      j_forces.delta_F[1] -= fy;
-      j_forces.delta_F[2] -= fz;
-    }
+    LIGGGHTS_MCG::add_normal_force(sidata, i_forces, j_forces, Fn_coh);
   }
 
   inline void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}

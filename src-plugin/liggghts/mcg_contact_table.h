@@ -60,6 +60,27 @@ inline std::string model_caller(const char *model, LIGGGHTS::IContactHistorySetu
   return std::string(model) + (id ? std::string(" (wall, fix ") + id + ")" : std::string(" (wall)"));
 }
 
+/* adds a force F along the contact normal: to i and, with the opposite sign, to j; a wall
+   contact scales it by the wall's area ratio (as LIGGGHTS' own models do) */
+inline void add_normal_force(const LIGGGHTS::ContactModels::SurfacesIntersectData &sidata,
+                             LIGGGHTS::ContactModels::ForceData &i_forces,
+                             LIGGGHTS::ContactModels::ForceData &j_forces, double F)
+{
+  if (sidata.is_wall) {
+    const double Fw = F * sidata.area_ratio;
+    i_forces.delta_F[0] += Fw * sidata.en[0];
+    i_forces.delta_F[1] += Fw * sidata.en[1];
+    i_forces.delta_F[2] += Fw * sidata.en[2];
+  } else {
+    i_forces.delta_F[0] += F * sidata.en[0];
+    i_forces.delta_F[1] += F * sidata.en[1];
+    i_forces.delta_F[2] += F * sidata.en[2];
+    j_forces.delta_F[0] -= F * sidata.en[0];
+    j_forces.delta_F[1] -= F * sidata.en[1];
+    j_forces.delta_F[2] -= F * sidata.en[2];
+  }
+}
+
 /* what a table's owner evaluates: the linear spring-dashpot (hooke/cg), the Hertz contact
    (hertz/cg), only the friction coefficient (tangential history/cg), or only the cohesion
    energy density (cohesion sjkr/cg) */
@@ -115,56 +136,21 @@ class ContactTable : protected Pointers {
   }
 
   /* coefficients of a particle-particle contact */
-  inline const mcg::ContactCoeffs &pair(int itype, int jtype, int i, int j)
-  {
-    if (!fix_) return tab_[itype * nt1_ + jtype];
-    if (version_ != fix_->levels_version()) build();
-    const int *const lev = fix_->level();
-    return tab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
-  }
-
+  inline const mcg::ContactCoeffs &pair(int itype, int jtype, int i, int j) { return tab_[pair_key(itype, jtype, i, j)]; }
   /* coefficients of a contact of particle i with a wall of type wtype: own factor */
-  inline const mcg::ContactCoeffs &wall(int itype, int wtype, int i)
-  {
-    if (!fix_) return tab_[itype * nt1_ + wtype];
-    if (version_ != fix_->levels_version()) build();
-    const int a = fix_->level()[i];
-    return tab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
-  }
-
+  inline const mcg::ContactCoeffs &wall(int itype, int wtype, int i) { return tab_[wall_key(itype, wtype, i)]; }
   /* the Hertz coefficients of a particle-particle contact, of a contact with a wall (hertz/cg) */
   inline const mcg::HertzCoeffs &hertz_pair(int itype, int jtype, int i, int j)
   {
-    if (!fix_) return htab_[itype * nt1_ + jtype];
-    if (version_ != fix_->levels_version()) build();
-    const int *const lev = fix_->level();
-    return htab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
+    return htab_[pair_key(itype, jtype, i, j)];
   }
-  inline const mcg::HertzCoeffs &hertz_wall(int itype, int wtype, int i)
-  {
-    if (!fix_) return htab_[itype * nt1_ + wtype];
-    if (version_ != fix_->levels_version()) build();
-    const int a = fix_->level()[i];
-    return htab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
-  }
+  inline const mcg::HertzCoeffs &hertz_wall(int itype, int wtype, int i) { return htab_[wall_key(itype, wtype, i)]; }
+  /* the cohesion energy density of a contact, of a contact with a wall (sjkr/cg) */
+  inline double cohesion_pair(int itype, int jtype, int i, int j) { return ctab_[pair_key(itype, jtype, i, j)]; }
+  inline double cohesion_wall(int itype, int wtype, int i) { return ctab_[wall_key(itype, wtype, i)]; }
 
   ContactLaw law() const { return law_; }
 
-  /* the cohesion energy density of a contact, of a contact with a wall (sjkr/cg) */
-  inline double cohesion_pair(int itype, int jtype, int i, int j)
-  {
-    if (!fix_) return ctab_[itype * nt1_ + jtype];
-    if (version_ != fix_->levels_version()) build();
-    const int *const lev = fix_->level();
-    return ctab_[((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype];
-  }
-  inline double cohesion_wall(int itype, int wtype, int i)
-  {
-    if (!fix_) return ctab_[itype * nt1_ + wtype];
-    if (version_ != fix_->levels_version()) build();
-    const int a = fix_->level()[i];
-    return ctab_[((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype];
-  }
 
   /* growth (fix mcg/factor): the work done on a contact of table key k (row + column) when a
      sphere grows r -> r_new against a partner of radius rj (0: a wall) at centre distance
@@ -236,6 +222,23 @@ class ContactTable : protected Pointers {
   }
 
  private:
+  /* the table index of a contact of particles i, j (types itype, jtype), of i with a wall of
+     type wtype (its own factor); rebuilds the table first when a level appeared */
+  inline int pair_key(int itype, int jtype, int i, int j)
+  {
+    if (!fix_) return itype * nt1_ + jtype;
+    if (version_ != fix_->levels_version()) build();
+    const int *const lev = fix_->level();
+    return ((lev[i] * nlev_ + lev[j]) * nt1_ + itype) * nt1_ + jtype;
+  }
+  inline int wall_key(int itype, int wtype, int i)
+  {
+    if (!fix_) return itype * nt1_ + wtype;
+    if (version_ != fix_->levels_version()) build();
+    const int a = fix_->level()[i];
+    return ((a * nlev_ + a) * nt1_ + itype) * nt1_ + wtype;
+  }
+
   FixPropertyGlobal *property(PropertyRegistry &registry, const char *name, int nt)
   {
     return registry.getGlobalProperty(name, "property/global", "peratomtypepair", nt, nt, caller_);

@@ -87,19 +87,7 @@ class NormalModel<HERTZ_CG> : public NormalModelBase {
     sidata.gamman = gamman;
     sidata.gammat = gammat;
 
-    if (sidata.is_wall) {
-      const double Fn_ = Fn * sidata.area_ratio;
-      i_forces.delta_F[0] += Fn_ * sidata.en[0];
-      i_forces.delta_F[1] += Fn_ * sidata.en[1];
-      i_forces.delta_F[2] += Fn_ * sidata.en[2];
-    } else {
-      i_forces.delta_F[0] += Fn * sidata.en[0];
-      i_forces.delta_F[1] += Fn * sidata.en[1];
-      i_forces.delta_F[2] += Fn * sidata.en[2];
-      j_forces.delta_F[0] -= Fn * sidata.en[0];
-      j_forces.delta_F[1] -= Fn * sidata.en[1];
-      j_forces.delta_F[2] -= Fn * sidata.en[2];
-    }
+    LIGGGHTS_MCG::add_normal_force(sidata, i_forces, j_forces, Fn);
   }
 
   void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &)
