@@ -69,3 +69,35 @@ def scaled(law, l, kn, kt, e, mu):
     if law == "off":
         return kn, kt, e, mu
     raise ValueError(law)
+
+
+def slope(t, y):
+    """least-squares slope of y(t)"""
+    k = len(t)
+    tm, ym = sum(t) / k, sum(y) / k
+    return sum((ti - tm) * (yi - ym) for ti, yi in zip(t, y)) / sum((ti - tm) ** 2 for ti in t)
+
+
+def rolling_deceleration(head, wall_model, law, g, z, d, rho, v0, dt, t_end):
+    """a sphere of diameter d resting at height z on the wall z = 0 (model wall_model, scaling
+    law) under gravity g, set rolling at v0: the slope of its velocity over t_end (head: the
+    input up to the pair style and time step)"""
+    import os
+    script = head + """
+fix wall all wall/gran {m} primitive type 2 zplane 0.0 scaling {law}
+fix grav all gravity {g} vector 0 0 -1
+create_atoms 1 single -0.04 0 {z} units box
+set atom 1 diameter {d} density {rho}
+velocity all set 0 0 0 units box
+fix integr all nve/sphere
+run {nsettle}
+set atom 1 vx {v0} omegay {w0}
+variable u equal vx[1]
+variable tt equal time
+fix out all print 10 "${{tt}} ${{u}}" file roll.txt screen no
+run {n}
+""".format(m=wall_model, law=law, g=g, z=z, d=d, rho=rho, v0=v0, w0=2 * v0 / d, nsettle=int(0.01 / dt),
+           n=int(t_end / dt))
+    wd, _ = run(script)
+    rows = read_table(os.path.join(wd, "roll.txt"))
+    return slope([q[0] for q in rows], [q[1] for q in rows])

@@ -210,26 +210,10 @@ class RollingEpsd2(unittest.TestCase):
                 dt = tc / 50.0
                 v0 = 0.05
                 t_end = 0.5 * v0 / (5.0 / 7.0 * mur * g)
-                s = header(law, model, dt=dt, rolling="rolling_friction epsd2", cohesion="", mur=mur) + """
-fix wall all wall/gran model {model} tangential history/cg rolling_friction epsd2 primitive type 2 zplane 0.0 scaling {law}
-fix grav all gravity {g} vector 0 0 -1
-create_atoms 1 single -0.04 0 {z} units box
-set atom 1 diameter {d} density {rho}
-velocity all set 0 0 0 units box
-fix integr all nve/sphere
-run {nsettle}
-set atom 1 vx {v0} omegay {w0}
-variable u equal vx[1]
-variable tt equal time
-fix out all print 10 "${{tt}} ${{u}}" file roll.txt screen no
-run {n}
-""".format(model=model, law=law, g=g, z=z, d=2 * r, rho=RHO, v0=v0, w0=v0 / r, nsettle=int(0.01 / dt), n=int(t_end / dt))
-                wd, out = H.run(s)
-                rows = H.read_table(os.path.join(wd, "roll.txt"))
-                t, u = [q[0] for q in rows], [q[1] for q in rows]
-                k = len(t)
-                tm, um = sum(t) / k, sum(u) / k
-                a = sum((ti - tm) * (ui - um) for ti, ui in zip(t, u)) / sum((ti - tm) ** 2 for ti in t)
+                a = H.rolling_deceleration(header(law, model, dt=dt, rolling="rolling_friction epsd2", cohesion="",
+                                                  mur=mur),
+                                           "model %s tangential history/cg rolling_friction epsd2" % model, law, g,
+                                           z, 2 * r, RHO, v0, dt, t_end)
                 self.assertAlmostEqual(a / (-5.0 / 7.0 * mur * g), 1.0, delta=0.02)
 
 
