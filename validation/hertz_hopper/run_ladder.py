@@ -24,23 +24,25 @@ except ImportError:
     sys.exit("run_ladder.py: needs the project's Python helpers: run it with .venv/bin/python (scripts/setup makes it) "
              "or with PYTHONPATH=scripts")
 
-SEEDS = [32452867, 15485941]  # of the filling (insert/pack), the linear ladder's first two
+SEEDS = [32452867, 15485941, 86028157]  # of the filling (insert/pack), the linear ladder's
 HERTZ = dict(model="hertz")
 COH = dict(model="hertz", coh="1.2e5")
 
 VARIANTS = [
-    L.Variant("nocg", "no CG", dict(mode="nocg", **HERTZ), 1.0, 1.0, seeds=SEEDS),
+    L.Variant("nocg", "no CG", dict(mode="nocg", **HERTZ), 1.0, 1.0, seeds=SEEDS[:2]),
     L.Variant("cg2", "CG l=2", dict(mode="cg", l="2", **HERTZ), 2.0, 2.0),
     L.Variant("cg4", "CG l=4", dict(mode="cg", l="4", **HERTZ), 4.0, 4.0),
-    L.Variant("mcg421", "MCG 4/2/1", dict(mode="mcg", l="4", **HERTZ), 1.0, 4.0, seeds=SEEDS),
-    # the growth cap at the paper's threshold, 1.5 % of the diameter: under this material the bed's
-    # resting overlaps near the slot reach the default cap (0.1 %), which then holds the growers
+    # the linear example's growth cap, 0.1 % of the diameter: under this material the bed's resting
+    # overlaps near the slot reach it, and it holds the growers
+    L.Variant("mcg421", "MCG 4/2/1, cap 0.1%", dict(mode="mcg", l="4", thr="0.001", **HERTZ), 1.0, 4.0,
+              seeds=SEEDS[:2]),
+    # the example's default with -var model hertz: the paper's threshold, 1.5 %
     L.Variant("mcg421_thr15", "MCG 4/2/1, cap 1.5%", dict(mode="mcg", l="4", thr="0.015", **HERTZ), 1.0, 4.0,
-              seeds=SEEDS[:1]),
+              seeds=SEEDS),
     L.Variant("nocg_coh", "no CG, cohesive", dict(mode="nocg", **COH), 1.0, 1.0, main=False),
     L.Variant("cg2_coh", "CG l=2, cohesive", dict(mode="cg", l="2", **COH), 2.0, 2.0, main=False),
     L.Variant("cg4_coh", "CG l=4, cohesive", dict(mode="cg", l="4", **COH), 4.0, 4.0, main=False),
-    L.Variant("mcg421_coh", "MCG 4/2/1, cohesive", dict(mode="mcg", l="4", **COH), 1.0, 4.0, main=False),
+    L.Variant("mcg421_coh", "MCG 4/2/1, cohesive, cap 0.1%", dict(mode="mcg", l="4", thr="0.001", **COH), 1.0, 4.0, main=False),
     L.Variant("mcg421_coh_thr15", "MCG 4/2/1, cohesive, cap 1.5%", dict(mode="mcg", l="4", thr="0.015", **COH), 1.0,
               4.0, main=False),
 ]
