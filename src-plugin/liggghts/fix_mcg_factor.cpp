@@ -163,7 +163,7 @@ FixMcgFactor::FixMcgFactor(LAMMPS *lmp, int narg, char **arg) :
 
   // thermo: f_ID[1..20]; f_ID[level][1..3]
   vector_flag = 1;
-  size_vector = 20;
+  size_vector = 22;
   array_flag = 1;
   size_array_rows = max_levels_;
   size_array_cols = 3;
@@ -212,13 +212,19 @@ void FixMcgFactor::init()
   announced_.clear();  // the MCG fixes (defined after this one) announce their levels in their init
   fix_factor_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("cgFactor", "property/atom", "scalar", 0, 0, style));
-  ledger_.find_outlets();
+  ledger_.find_outlets(this);
   inherited_ = LIGGGHTS_MCG::classify_properties(lmp, this, extensive_);
   log_inherited();
   if (growth_ > 0.0) {
     if (!force->pair || !force->pair_match("gran", 0))
       error->fix_error(FLERR, this, "'growth' needs pair_style gran");
     growth_unit_->init();
+    if (!ledger_.counts_exits() && comm->me == 0) {
+      char line[300];
+      snprintf(line, sizeof line, "fix mcg/factor %s: a deleting fix massflow/mesh comes before it, so what it deletes "
+               "is not checked for shrunk entities: define fix mcg/factor before fix massflow/mesh", id);
+      error->warning(FLERR, line);
+    }
     if (neighbor->delay > 0 || neighbor->every > 1 || !neighbor->dist_check)
       error->warning(FLERR, "fix mcg/factor: growth waits for re-neighbouring; 'neigh_modify delay 0 every 1 check yes' "
                             "lets shrunk entities grow without delay");
@@ -321,6 +327,8 @@ void FixMcgFactor::setup(int)
 void FixMcgFactor::pre_exchange()
 {
   ledger_.note_leaving(fix_factor_->vector_atom);
+  if (growth_ > 0.0)
+    ledger_.note_exits([this](int i) { return atom->radius[i] < regular_radius(i) * (1.0 - mcg::GROWN_TOL); });
 }
 
 void FixMcgFactor::pre_neighbor()
@@ -338,7 +346,7 @@ void FixMcgFactor::write_restart(FILE *fp)
 {
   // called on every rank: the outlets' marks are gathered to rank 0
   reduce_audit();  // collective
-  std::vector<double> buf = {7.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
+  std::vector<double> buf = {8.0, (double)nrefine_, (double)ncoarsen_, growth_unit_ ? growth_unit_->work() : 0.0,
                              (double)tag_floor_};
   ledger_.pack_marks(buf);
   // version 6: the step of the last growth look (a look grows by the steps since the last)
@@ -349,6 +357,10 @@ void FixMcgFactor::write_restart(FILE *fp)
     c.pack(buf.data() + buf.size() - mcg::Change::COUNT);
   }
   buf.push_back(growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0);
+  // version 8: what the outlets deleted, and of it still shrunk
+  double ex[3];
+  ledger_.exits(ex);  // collective
+  buf.insert(buf.end(), ex, ex + 3);
   if (comm->me != 0) return;
   int n = (int)(buf.size() * sizeof(double));
   fwrite(&n, sizeof(int), 1, fp);
@@ -376,6 +388,7 @@ void FixMcgFactor::restart(char *buf)
       }
       if (growth_unit_) growth_unit_->set_rotational_energy_change(d[k + 1 + 2 * mcg::Change::COUNT]);
     }
+    if (version >= 8) ledger_.set_exits(d + k + 2 + 2 * mcg::Change::COUNT);
   }
 }
 

@@ -150,6 +150,10 @@ class FixMcgFactor : public Fix {
   mcg::Change audit_[2];          // refinements, coarsenings (local)
   std::vector<double> announced_;  // levels the MCG fixes will create (cleared at init)
   mcg::Change audit_all_[2];      // their sums over the ranks (reduce_audit)
+  void report_exits();  // the run-end line on what the outlets deleted still shrunk (collective)
+  // more than this share of the outlets' mass still shrunk, and at least this many entities: a warning
+  static constexpr double EXIT_SHRUNK_WARN = 0.05;
+  static constexpr double EXIT_SHRUNK_MIN = 10.0;
   void reduce_audit();
   void no_growers();  // growth without hooke/cg: an error where something is shrunk (collective)
   void audit_line(const char *what, const mcg::Change &c, char *buf, size_t n) const;  // the CG-aware models that connected, and their laws
@@ -177,6 +181,7 @@ class FixMcgFactor : public Fix {
   bigint tally_step_;
   std::vector<double> count_, represented_;
   double n_entities_, n_represented_, n_shrunk_, overlap_ratio_all_, growth_work_all_;
+  double exits_all_[3] = {0.0, 0.0, 0.0};  // the outlets' deletions (EntityLedger::exits)
 };
 
 }  // namespace LAMMPS_NS

@@ -61,6 +61,7 @@ void FixMcgFactor::post_run()
              100.0 * t[1] / total, 100.0 * (t[0] - t[1]) / total, w, (long)nrefine_, (long)ncoarsen_);
     mcg_log_line(screen, logfile, line);
   }
+  report_exits();  // collective
   reduce_audit();  // collective
   if (comm->me == 0)
     for (int k = 0; k < 2; ++k) {
@@ -74,6 +75,29 @@ void FixMcgFactor::post_run()
     snprintf(line, sizeof line, "mcg/factor %s: growth so far changed the growers' rotational energy by %.4g J and "
              "did %.4g J of work on their contacts", id, growth_unit_->rotational_energy_change(), growth_unit_->work());
     mcg_log_line(screen, logfile, line);
+  }
+}
+
+/* what the deleting outlets took, and how much of it was still shrunk; a warning where that
+   share is large: the growers are held below their size (a growth cap below the overlaps the
+   bed's own load makes, as with a Hertz material at the linear default) or the zones lie too
+   close to the outlet for growth to finish (collective) */
+void FixMcgFactor::report_exits()
+{
+  if (ledger_.outlets().empty()) return;
+  double ex[3];
+  ledger_.exits(ex);
+  if (comm->me != 0 || ex[0] <= 0.0 || !ledger_.counts_exits()) return;
+  char line[700];
+  const double share = ex[1] / ex[0];
+  snprintf(line, sizeof line, "mcg/factor %s: the outlets deleted %.4g kg so far, %.3g%% of it (%ld entities) still "
+           "shrunk", id, ex[0], 100.0 * share, (long)(ex[2] + 0.5));
+  mcg_log_line(screen, logfile, line);
+  if (share > EXIT_SHRUNK_WARN && ex[2] >= EXIT_SHRUNK_MIN) {
+    snprintf(line, sizeof line, "fix mcg/factor %s: %.3g%% of the mass through the outlets left still shrunk: the "
+             "growers do not reach their size (growth cap %g below the overlaps the bed's load makes? zones too close "
+             "to the outlet?)", id, 100.0 * share, growth_);
+    error->warning(FLERR, line);
   }
 }
 
@@ -112,7 +136,9 @@ void FixMcgFactor::audit_line(const char *what, const mcg::Change &c, char *buf,
            refinements so far added, 14-16 the same for the coarsenings, 17 the change of the
            growers' rotational kinetic energy their growth made so far [J], 18-20 the change
            of the first moment of mass sum m x (x, y, z) that the level changes so far made
-           [kg m] (a coarsening's grain at one partner's place moves the centre of mass)
+           [kg m] (a coarsening's grain at one partner's place moves the centre of mass),
+           21 mass the deleting outlets removed so far [kg], 22 the share of it that left still
+           shrunk (0 without growth)
    array:  row k (one per level, in order of appearance): factor, entities, represented
 ------------------------------------------------------------------------- */
 
@@ -138,6 +164,7 @@ void FixMcgFactor::tally()
   growth_work_all_ = growth_unit_ ? growth_unit_->work() : 0.0;
   overlap_ratio_all_ = sg[1];
   reduce_audit();
+  ledger_.exits(exits_all_);
   n_entities_ = n_represented_ = 0.0;
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(represented_.begin(), represented_.end(), 0.0);
@@ -177,6 +204,8 @@ double FixMcgFactor::compute_vector(int n)
     case 10: case 13: return audit_all_[n == 10 ? 0 : 1].ke_trans;
     case 11: case 14: return audit_all_[n == 11 ? 0 : 1].ke_rot;
     case 16: return growth_unit_ ? growth_unit_->rotational_energy_change() : 0.0;
+    case 20: return exits_all_[0];
+    case 21: return exits_all_[0] > 0.0 ? exits_all_[1] / exits_all_[0] : 0.0;
     case 17: case 18: case 19: return audit_all_[0].moment[n - 17] + audit_all_[1].moment[n - 17];
     case 12: case 15: {
       const mcg::Change &c = audit_all_[n == 12 ? 0 : 1];

@@ -11,19 +11,38 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "modify.h"
 #include "update.h"
 
-#include "mcg_massflow.h"
 
 using namespace LAMMPS_NS;
 
 namespace LIGGGHTS_MCG {
 
-void EntityLedger::find_outlets()
+void EntityLedger::find_outlets(const Fix *factor_fix)
 {
   outlets_.clear();
   for (FixMassflowMesh *f : MassflowView::all(modify))
     if (MassflowView::deletes(f)) outlets_.push_back(f);
+  // fixes run their pre_exchange in the order they were defined: an outlet defined before
+  // fix mcg/factor deletes its atoms before they can be looked at
+  int self = -1;
+  for (int k = 0; k < modify->nfix; ++k)
+    if (modify->fix[k] == factor_fix) self = k;
+  counts_exits_ = true;
+  for (int k = 0; k < self; ++k)
+    for (FixMassflowMesh *f : outlets_)
+      if (modify->fix[k] == f) counts_exits_ = false;
+}
+
+void EntityLedger::exits(double out[3]) const
+{
+  MPI_Allreduce(exits_, out, 3, MPI_DOUBLE, MPI_SUM, world);
+}
+
+void EntityLedger::set_exits(const double in[3])
+{
+  for (int k = 0; k < 3; ++k) exits_[k] = comm->me == 0 ? in[k] : 0.0;
 }
 
 void EntityLedger::note_leaving(const double *l)

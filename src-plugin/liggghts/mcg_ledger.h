@@ -8,6 +8,11 @@
    Fewer atoms than that were lost: an error (or a warning, 'lost warn') naming up to five of
    them, noted outside a fixed ('f') face of the box before the exchange.
 
+   Of what the deleting outlets take, the ledger keeps the mass and the part of it that left
+   still shrunk (below its regular size: growth had not finished), counted before the exchange
+   that deletes it; fix mcg/factor reports the share and warns where it is large (growers held
+   by the growth cap, or zones too close to the outlet for growth to finish).
+
    The ledger also carries across a restart what a deleting outlet had counted but not yet
    deleted (fix massflow/mesh does not keep it), so that a continued run deletes those atoms
    at its first exchange as the uninterrupted run does. */
@@ -19,7 +24,10 @@
 #include <vector>
 
 #include "lmptype.h"
+#include "atom.h"
 #include "pointers.h"
+
+#include "mcg_massflow.h"
 
 namespace LAMMPS_NS {
 class FixMassflowMesh;
@@ -33,11 +41,22 @@ class EntityLedger : protected LAMMPS_NS::Pointers {
 
   void set_lost_is_error(bool e) { lost_error_ = e; }
   // at init: the outlets that delete atoms
-  void find_outlets();
+  void find_outlets(const LAMMPS_NS::Fix *factor_fix);
   const std::vector<LAMMPS_NS::FixMassflowMesh *> &outlets() const { return outlets_; }
 
   // before each exchange: the local atoms outside a fixed face of the box (factor l per atom)
   void note_leaving(const double *l);
+  // before each exchange: of the atoms the deleting outlets marked (they go in this exchange),
+  // the mass, and the mass and number of those below their regular radius
+  // (shrunk(i): true for a local atom still growing). Counted only where every deleting outlet
+  // comes after fix mcg/factor (`counts_exits()`): an outlet before it deletes first.
+  template <class Shrunk> void note_exits(const Shrunk &shrunk);
+  bool counts_exits() const { return counts_exits_; }
+  // so far, summed over the ranks (collective): [0] mass the outlets deleted [kg], [1] of it
+  // still shrunk [kg], [2] entities deleted still shrunk
+  void exits(double out[3]) const;
+  // restart: the sums go on from rank 0's share
+  void set_exits(const double in[3]);
   // the MCG fixes report the net change of the atom count they made (global)
   void count_created(LAMMPS_NS::bigint net) { created_ += net; }
   // after each exchange (collective): `inserted` atoms born since (global), `present` now;
@@ -63,7 +82,24 @@ class EntityLedger : protected LAMMPS_NS::Pointers {
   double deleted_by_outlets_ = 0.0;  // atoms the outlets had deleted at the last check
   std::vector<double> leaving_;      // tag, x, y, z, factor of atoms outside a fixed face
   std::vector<std::pair<std::string, std::vector<int>>> restart_marks_;  // by outlet ID
+  bool counts_exits_ = true;         // every deleting outlet comes after fix mcg/factor
+  double exits_[3] = {0.0, 0.0, 0.0};  // this rank's share of exits()
 };
+
+template <class Shrunk> void EntityLedger::note_exits(const Shrunk &shrunk)
+{
+  if (!counts_exits_) return;
+  for (LAMMPS_NS::FixMassflowMesh *f : outlets_)
+    for (int tag : MassflowView::marked(f)) {
+      const int i = atom->map(tag);
+      if (i < 0 || i >= atom->nlocal) continue;
+      exits_[0] += atom->rmass[i];
+      if (shrunk(i)) {
+        exits_[1] += atom->rmass[i];
+        exits_[2] += 1.0;
+      }
+    }
+}
 
 }  // namespace LIGGGHTS_MCG
 

@@ -42,7 +42,7 @@ class RestartDischarge(unittest.TestCase):
     step: atom count, represented primaries, counted mass and every fix mcg/factor output."""
 
     ALL = 'run 0 post no\nprint "MCG {tag} $(count(all)) $(mass(all)) $(f_flow[1]) ' + \
-        " ".join("$(f_cg[%d])" % k for k in range(1, 11)) + ' $(f_fine)"\n'
+        " ".join("$(f_cg[%d])" % k for k in range(1, 11)) + ' $(f_fine) $(f_cg[21]) $(f_cg[22])"\n'
 
     def scene(self):
         s = base(lz=0.03, boundary="p p f", floor=False).replace(
@@ -79,12 +79,14 @@ class RestartDischarge(unittest.TestCase):
         self.assertGreater(mid[8], 0, "nothing was growing at the restart")
         self.assertGreater(end[2], mid[2], "nothing went through the outlet after the restart")
         self.assertGreater(end[9], mid[9], "no refinement after the restart")
+        self.assertGreater(mid[14], 0.0, "the outlet deleted nothing before the restart")
         s2 = "atom_style granular\natom_modify map array\ncommunicate single vel yes\nnewton off\n" \
              "read_restart mid.restart\n" + self.scene().split("create_box    2 domain\n", 1)[1] + self.fixes()
         s2 += self.ALL.format(tag="mid2") + "run 3000\n" + self.ALL.format(tag="end2")
         _, out2 = H.run(s2, workdir=wd, nprocs=np_)
         mid2, end2 = H.marked(out2, "mid2"), H.marked(out2, "end2")
-        names = ["atoms", "mass", "counted mass"] + ["f_cg[%d]" % k for k in range(1, 11)] + ["refinements of the zone"]
+        names = ["atoms", "mass", "counted mass"] + ["f_cg[%d]" % k for k in range(1, 11)] + ["refinements of the zone"] + \
+            ["mass the outlet deleted (f_cg[21])", "its share still shrunk (f_cg[22])"]
         exact = {0, 3, 4, 5, 6, 7, 8, 9, 10, 13}  # counts and the factor levels
         for a, b, tag in ((mid, mid2, "at the restart"), (end, end2, "3000 steps later")):
             for k, name in enumerate(names):

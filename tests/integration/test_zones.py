@@ -174,6 +174,78 @@ class Outlet(unittest.TestCase):
                 self.assertLess(abs(a["mass"] + m_out - b["mass"]), 1e-12 * b["mass"])
 
 
+class OutletExits(unittest.TestCase):
+    """What the deleting outlets take, and the part of it that left still shrunk (f_cg[21],
+    f_cg[22], the run-end line, a warning above 5 %), against an independent tally: grains of
+    factor 2 fall through a refinement zone into the outlet; the lists are built every step, so
+    an atom is deleted in the step the outlet marks it, with the radius it had at the end of the
+    step before, which a dump of every atom near the outlet plane gives. Break caught: shrunk
+    judged at 0.9 of the regular radius (share 0.043 for 0.146). An outlet defined before fix
+    mcg/factor deletes before the count: a warning says so. test_restart holds the sums across
+    a restart."""
+
+    def dump_tally(self, path):
+        last, frames, final = {}, 0, set()
+        with open(path) as f:
+            lines = f.read().split("ITEM: TIMESTEP\n")[1:]
+        for block in lines:
+            rows = block.split("ITEM: ATOMS")[1].split("\n")[1:]
+            frames += 1
+            final = set()
+            for r in rows:
+                v = r.split()
+                if len(v) == 4:
+                    last[int(v[0])] = (float(v[1]), float(v[2]), float(v[3]))
+                    final.add(int(v[0]))
+        gone = [last[t] for t in last if t not in final]  # deleted by the outlet before the end
+        mass = sum(m for m, r, l in gone)
+        shrunk = [(m, r, l) for m, r, l in gone if r < 0.5 * l * 0.001 * (1 - 1e-12)]
+        return mass, sum(m for m, r, l in shrunk), len(shrunk), len(gone), frames
+
+    def test_shrunk_share_against_a_dump(self):
+        s = base(lz=0.03, boundary="p p f", floor=False, rate=0.0001).replace(
+            "region        domain block 0 0.012 0 0.012 0 0.03", "region        domain block 0 0.012 0 0.012 -0.01 0.03")
+        s += "neigh_modify delay 0 every 1 check no\n" + fill(0.002, 0.35, 0.004, 0.029) + "run 1\n"
+        s += ("variable m0 equal mass(all)\nvariable m0k equal ${m0}\n"
+              "region zone block INF INF INF INF INF 0.008 units box\n"
+              "fix fine all mcg/refine region zone target 1 every 50\n"
+              "fix omesh all mesh/surface file outlet.stl type 2\n"
+              "fix flow all massflow/mesh mesh omesh vec_side 0 0 -1 count once delete_atoms yes\n"
+              "dump near all custom 1 near.dump id mass radius f_cgFactor\n"
+              "dump_modify near thresh z < 0.0002 thresh z > -0.0002 format \"%d %.17g %.17g %.17g\"\n"
+              "run 25000\n"
+              'print "MCG exits $(f_cg[21]) $(f_cg[22]) $(v_m0k) $(mass(all)) $(f_flow[1])"\n')
+        wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)})
+        deleted, share, m0, m1, counted = H.marked(out, "exits")
+        mass, smass, nshrunk, ngone, frames = self.dump_tally(wd + "/near.dump")
+        print("deleted %.4g kg (%d entities), shrunk %.4g kg (%d entities): share %.4f" % (
+            mass, ngone, smass, nshrunk, share))
+        self.assertGreater(nshrunk, 10, "too few shrunk entities left through the outlet to test the count")
+        self.assertLess(nshrunk, ngone, "every entity left shrunk: the count cannot tell grown from shrunk")
+        self.assertAlmostEqual(deleted, m0 - m1, delta=1e-12 * m0)  # what left the box
+        self.assertAlmostEqual(deleted, mass, delta=1e-12 * m0)
+        self.assertAlmostEqual(share, smass / mass, delta=1e-12)
+        self.assertIn("the outlets deleted %.4g kg so far" % deleted, out)
+        self.assertIn("(%d entities) still shrunk" % nshrunk, out)
+        if share > 0.05:
+            self.assertIn("of the mass through the outlets left still shrunk", out)
+        else:
+            self.assertNotIn("of the mass through the outlets left still shrunk", out)
+
+    def test_outlet_before_the_factor_fix_is_named(self):
+        # an outlet defined before fix mcg/factor deletes before it can look: a warning, not a
+        # share of zero
+        s = base(lz=0.03, boundary="p p f", floor=False).replace(
+            "region        domain block 0 0.012 0 0.012 0 0.03", "region        domain block 0 0.012 0 0.012 -0.01 0.03")
+        head, tail = s.split("fix  cg all mcg/factor", 1)
+        s = head + ("fix omesh all mesh/surface file outlet.stl type 2\n"
+                    "fix flow all massflow/mesh mesh omesh vec_side 0 0 -1 count once delete_atoms yes\n"
+                    "fix  cg all mcg/factor") + tail
+        s += fill(0.002, 0.25, 0.004, 0.029) + "run 12000\n"
+        wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)})
+        self.assertIn("define fix mcg/factor before fix massflow/mesh", out)
+
+
 class Tags(unittest.TestCase):
     """Atom IDs only grow under MCG and are 32-bit: running out of them is an error naming the
     cause, never a wrap-around (an entity with ID 2147483640 refined into 8 needs IDs beyond
