@@ -89,8 +89,18 @@ def run(args):
             L.run_one(case, v, a)
 
 
+def committed_rows():
+    """the rows spin_at_birth.csv holds now, by (hopper, rule): a rule whose runs are not here
+    (another machine made them) keeps its committed row"""
+    if not os.path.exists(OUT):
+        return {}
+    with open(OUT) as f:
+        return dict(((r["hopper"], r["rule"]), r) for r in csv.DictReader(l for l in f if not l.startswith("#")))
+
+
 def collect(args):
     rows = []
+    before = committed_rows()
     for case_dir, col in (("rectangular_hopper", 1), ("conical_hopper", 2)):
         case = ladder(case_dir)
         ref_label, ref_rate, ref_se = reference_rate(case_dir)
@@ -98,7 +108,10 @@ def collect(args):
             v = variant(case, rule[col])
             runs = [n for n, _ in L.seed_runs(v) if os.path.exists(os.path.join(case.here, "runs", n, "wall_s"))]
             if not runs:
-                print("%s %s: no finished run" % (case_dir, rule[0]))
+                kept = before.get((case_dir.replace("_hopper", ""), rule[0]))
+                print("%s %s: no finished run here%s" % (case_dir, rule[0], ", its committed row kept" if kept else ""))
+                if kept:
+                    rows.append(kept)
                 continue
             got = [L.collect_run(case, v, os.path.join(case.here, "runs", n), types.SimpleNamespace(t0=case.t0))
                    for n in runs]
