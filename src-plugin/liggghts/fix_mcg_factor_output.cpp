@@ -79,9 +79,10 @@ void FixMcgFactor::post_run()
 }
 
 /* what the deleting outlets took, and how much of it was still shrunk; a warning where that
-   share is large: the growers are held below their size (a growth cap below the overlaps the
-   bed's own load makes, as with a Hertz material at the linear default) or the zones lie too
-   close to the outlet for growth to finish (collective) */
+   share is large: children of a bed refined at rest (a hopper's opening) still growing, zones
+   too close to the outlet for growth to finish, or growers held below their size by a cap
+   below the overlaps the bed's own load makes (a Hertz material at the linear default)
+   (collective) */
 void FixMcgFactor::report_exits()
 {
   if (ledger_.outlets().empty()) return;
@@ -94,9 +95,10 @@ void FixMcgFactor::report_exits()
            "shrunk", id, ex[0], 100.0 * share, (long)(ex[2] + 0.5));
   mcg_log_line(screen, logfile, line);
   if (share > EXIT_SHRUNK_WARN && ex[2] >= EXIT_SHRUNK_MIN) {
-    snprintf(line, sizeof line, "fix mcg/factor %s: %.3g%% of the mass through the outlets left still shrunk: the "
-             "growers do not reach their size (growth cap %g below the overlaps the bed's load makes? zones too close "
-             "to the outlet?)", id, 100.0 * share, growth_);
+    snprintf(line, sizeof line, "fix mcg/factor %s: %.3g%% of the mass through the outlets left still shrunk, "
+             "smaller than the grains it stands for: a zone that refined a bed at rest (its children grow for some "
+             "0.1 s), zones too close to the outlet, or a growth cap (%g) below the overlaps the bed's load makes",
+             id, 100.0 * share, growth_);
     error->warning(FLERR, line);
   }
 }
