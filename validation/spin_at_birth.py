@@ -18,7 +18,8 @@ Per rule: the discharge rate (mean over the seeds, its standard error), its devi
 hopper's reference row in its results.csv (rectangular: no CG; conical: CG l = 2), and the
 level-change audit of fix mcg/factor per refinement (the run-end line: change of angular momentum,
 of translational and rotational kinetic energy at birth, and what growth then did to the
-growers' rotational energy), averaged over the seeds. The runs live in the hoppers' runs/
+growers' rotational energy), and the share of the mass through the outlet that left still
+shrunk over the whole discharge (its opening included), averaged over the seeds. The runs live in the hoppers' runs/
 folders as their ladders' rungs (run_ladder.py names them mcg421_rate03_every30,
 mcg421_spin_paper, mcg421_spin_rigid; mcg842_spin_default, _paper, _rigid).
 """
@@ -66,6 +67,13 @@ def audit(log):
         return None
     n, dl, kt, kr = ref[-1]
     return int(n), float(dl), float(kt), float(kr), float(grow[-1]) if grow else 0.0
+
+
+def outlet_shrunk_share(log):
+    """the share of the mass through the outlet that left still shrunk, over the discharge run
+    (fix mcg/factor's last run-end line; None before the fix reported it)"""
+    m = re.findall(r"the outlets deleted \S+ kg so far, " + NUM + "% of it", open(log, errors="replace").read())
+    return float(m[-1]) / 100.0 if m else None
 
 
 def reference_rate(case_dir):
@@ -122,6 +130,8 @@ def collect(args):
             au = [audit(os.path.join(case.here, "runs", n, "log.liggghts")) for n in runs]
             au = [x for x in au if x]
             per = [sum(x[i] / x[0] for x in au) / len(au) for i in range(1, 5)] if au else [float("nan")] * 4
+            shares = [outlet_shrunk_share(os.path.join(case.here, "runs", n, "log.liggghts")) for n in runs]
+            shares = [x for x in shares if x is not None]
             rows.append(dict(hopper=case_dir.replace("_hopper", ""), rule=rule[0], variant=v.name, seeds=k,
                              rate_kg_s="%.6g" % mean, rate_stderr_kg_s="%.2g" % se, reference=ref_label,
                              delta="%.4f" % (mean / ref_rate - 1.0),
@@ -129,11 +139,15 @@ def collect(args):
                              refinements="%.0f" % (sum(x[0] for x in au) / max(len(au), 1)),
                              dL_per_refinement="%.3g" % per[0], dKE_trans_per_refinement_J="%.3g" % per[1],
                              dKE_rot_per_refinement_J="%.3g" % per[2], growth_dKE_rot_per_refinement_J="%.3g" % per[3],
+                             outlet_shrunk_share="%.4f" % (sum(shares) / len(shares)) if shares else "",
                              revisions="/".join(sorted(set(g["revision"] for g in got)))))
     with open(OUT, "w", newline="") as f:
         f.write("# command: validation/spin_at_birth.py --run; validation/spin_at_birth.py\n")
         f.write("# one run per seed after another on 1 core of a 2-core machine beside other jobs (no timing here)\n")
-        w = csv.DictWriter(f, list(rows[0]))
+        fields = []
+        for r in rows:  # a kept row may lack the newer columns
+            fields += [k for k in r if k not in fields]
+        w = csv.DictWriter(f, fields, restval="")
         w.writeheader()
         w.writerows(rows)
     print("wrote %s (%d rows)" % (os.path.relpath(OUT), len(rows)))
