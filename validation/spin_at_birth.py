@@ -19,7 +19,8 @@ hopper's reference row in its results.csv (rectangular: no CG; conical: CG l = 2
 level-change audit of fix mcg/factor per refinement (the run-end line: change of angular momentum,
 of translational and rotational kinetic energy at birth, and what growth then did to the
 growers' rotational energy), and the share of the mass through the outlet that left still
-shrunk over the whole discharge (its opening included), averaged over the seeds. The runs live in the hoppers' runs/
+shrunk over the whole discharge (its opening included), averaged over the seeds; delta_late:
+the deviation over the window's last part only (from LATE), past the opening's transient. The runs live in the hoppers' runs/
 folders as their ladders' rungs (run_ladder.py names them mcg421_rate03_every30,
 mcg421_spin_paper, mcg421_spin_rigid; mcg842_spin_default, _paper, _rigid).
 """
@@ -34,6 +35,8 @@ import types
 HERE = os.path.dirname(os.path.abspath(__file__))
 try:
     from mcgtools import hopper_ladder as L
+    from mcgtools.stats import discharge_rate
+    from mcgtools.tables import read_table
 except ImportError:
     sys.exit("spin_at_birth.py: run it with .venv/bin/python (scripts/setup makes it) or with PYTHONPATH=scripts")
 
@@ -41,6 +44,7 @@ RULES = [("default", "mcg421_rate03_every30", "mcg842_spin_default"),
          ("paper", "mcg421_spin_paper", "mcg842_spin_paper"),
          ("rigid", "mcg421_spin_rigid", "mcg842_spin_rigid")]
 OUT = os.path.join(HERE, "spin_at_birth.csv")
+LATE = {"rectangular_hopper": 0.2, "conical_hopper": 0.17}  # start of delta_late's window [s after the opening]
 NUM = r"([-+0-9.eE]+)"
 
 
@@ -132,6 +136,9 @@ def collect(args):
             per = [sum(x[i] / x[0] for x in au) / len(au) for i in range(1, 5)] if au else [float("nan")] * 4
             shares = [outlet_shrunk_share(os.path.join(case.here, "runs", n, "log.liggghts")) for n in runs]
             shares = [x for x in shares if x is not None]
+            # the last third of the window (the rate rises through it after the opening)
+            late = [discharge_rate(read_table(os.path.join(case.here, "runs", n, "discharge.txt")), LATE[case_dir],
+                                   None, 3)[0] for n in runs]
             rows.append(dict(hopper=case_dir.replace("_hopper", ""), rule=rule[0], variant=v.name, seeds=k,
                              rate_kg_s="%.6g" % mean, rate_stderr_kg_s="%.2g" % se, reference=ref_label,
                              delta="%.4f" % (mean / ref_rate - 1.0),
@@ -139,6 +146,7 @@ def collect(args):
                              refinements="%.0f" % (sum(x[0] for x in au) / max(len(au), 1)),
                              dL_per_refinement="%.3g" % per[0], dKE_trans_per_refinement_J="%.3g" % per[1],
                              dKE_rot_per_refinement_J="%.3g" % per[2], growth_dKE_rot_per_refinement_J="%.3g" % per[3],
+                             delta_late="%.4f" % (sum(late) / len(late) / ref_rate - 1.0),
                              outlet_shrunk_share="%.4f" % (sum(shares) / len(shares)) if shares else "",
                              revisions="/".join(sorted(set(g["revision"] for g in got)))))
     with open(OUT, "w", newline="") as f:
