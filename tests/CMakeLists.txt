@@ -58,7 +58,7 @@ set_tests_properties(examples.rectangular_hopper PROPERTIES COST 200)
 # the cores of other tests (the harnesses also let Open MPI yield and bind nothing:
 # scripts/mcgtools/mpi.py)
 set_tests_properties(balance.gas balance.discharge factor.factor liggghts_fixes.neighbor_multi
-                     restart.restart_discharge fuzz.fuzz adapt.adapt growth.growth_never_outgrows_its_lists PROPERTIES PROCESSORS 2)
+                     restart.restart_discharge zones.outlet_exits fuzz.fuzz adapt.adapt growth.growth_never_outgrows_its_lists PROPERTIES PROCESSORS 2)
 set_tests_properties(coarsen.pairing conservation.conservation PROPERTIES PROCESSORS 3)
 
 # DEM-CFD verification tests: only when the CFD part is built (MCG_CFD)

@@ -203,6 +203,11 @@ class OutletExits(unittest.TestCase):
         return mass, sum(m for m, r, l in shrunk), len(shrunk), len(gone), frames
 
     def test_shrunk_share_against_a_dump(self):
+        for np_ in (1, 2):
+            with self.subTest(np=np_):
+                self.check(np_)
+
+    def check(self, np_):
         s = base(lz=0.03, boundary="p p f", floor=False, rate=0.0001).replace(
             "region        domain block 0 0.012 0 0.012 0 0.03", "region        domain block 0 0.012 0 0.012 -0.01 0.03")
         s += "neigh_modify delay 0 every 1 check no\n" + fill(0.002, 0.35, 0.004, 0.029) + "run 1\n"
@@ -215,11 +220,11 @@ class OutletExits(unittest.TestCase):
               "dump_modify near thresh z < 0.0002 thresh z > -0.0002 format \"%d %.17g %.17g %.17g\"\n"
               "run 25000\n"
               'print "MCG exits $(f_cg[21]) $(f_cg[22]) $(v_m0k) $(mass(all)) $(f_flow[1])"\n')
-        wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)})
+        wd, out = H.run(s, files={"outlet.stl": floor_stl(0.012, 0.012)}, nprocs=np_)
         deleted, share, m0, m1, counted = H.marked(out, "exits")
         mass, smass, nshrunk, ngone, frames = self.dump_tally(wd + "/near.dump")
-        print("deleted %.4g kg (%d entities), shrunk %.4g kg (%d entities): share %.4f" % (
-            mass, ngone, smass, nshrunk, share))
+        print("%d rank(s): deleted %.4g kg (%d entities), shrunk %.4g kg (%d entities): share %.4f" % (
+            np_, mass, ngone, smass, nshrunk, share))
         self.assertGreater(nshrunk, 10, "too few shrunk entities left through the outlet to test the count")
         self.assertLess(nshrunk, ngone, "every entity left shrunk: the count cannot tell grown from shrunk")
         self.assertAlmostEqual(deleted, m0 - m1, delta=1e-12 * m0)  # what left the box
