@@ -70,8 +70,17 @@ def run(args):
         print("%s: discharged for %.3f s" % (name, t), flush=True)
 
 
+def committed_rows(path):
+    """paper.csv's rows as committed, by variant"""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return dict((r["variant"], r) for r in csv.DictReader(l for l in f if not l.startswith("#")))
+
+
 def collect(args):
     rows = []
+    before = committed_rows(os.path.join(HERE, "paper.csv"))
     for name, (label, var, lmin) in VARIANTS.items():
         d = os.path.join(RUNS, name, "discharge.txt")
         if not os.path.exists(d):
@@ -84,6 +93,12 @@ def collect(args):
             continue
         seg = longrun.summary(os.path.join(RUNS, "fill_" + name), os.path.join(RUNS, name))
         ent = [x[2] for x in rec if x[0] >= t0]
+        kept = before.get(name)
+        if kept and float(kept["t_discharged_s"]) > t_end + 1e-9:
+            # the committed row came from a longer run than the one here (another machine's): it stays
+            print("%s: %.3f s here, the committed row's %s s kept" % (name, t_end, kept["t_discharged_s"]))
+            rows.append(kept)
+            continue
         rows.append(dict(variant=name, label=label, t_discharged_s="%.3f" % t_end, window_s="%.3f-%.3f" % (t0, t1),
                          rate_kg_s="%.5g" % r, stderr_kg_s="%.2g" % se,
                          delta_vs_paper_nocg="%+.4f" % ((r - PAPER_RATE) / PAPER_RATE),
