@@ -14,7 +14,6 @@
 #include "modify.h"
 #include "update.h"
 
-
 using namespace LAMMPS_NS;
 
 namespace LIGGGHTS_MCG {
@@ -37,6 +36,11 @@ void EntityLedger::find_outlets(const Fix *factor_fix)
 
 void EntityLedger::exits(double out[3]) const
 {
+  // no deleting outlet (the same on every rank): nothing to sum, and no reduction to pay
+  if (outlets_.empty()) {
+    out[0] = out[1] = out[2] = 0.0;
+    return;
+  }
   MPI_Allreduce(exits_, out, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 

@@ -10,8 +10,8 @@
 
    Of what the deleting outlets take, the ledger keeps the mass and the part of it that left
    still shrunk (below its regular size: growth had not finished), counted before the exchange
-   that deletes it; fix mcg/factor reports the share and warns where it is large (growers held
-   by the growth cap, or zones too close to the outlet for growth to finish).
+   that deletes it; fix mcg/factor reports the share and warns where it is large (see
+   FixMcgFactor::report_exits for the usual causes).
 
    The ledger also carries across a restart what a deleting outlet had counted but not yet
    deleted (fix massflow/mesh does not keep it), so that a continued run deletes those atoms

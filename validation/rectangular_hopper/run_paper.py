@@ -25,7 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 try:
     from mcgtools import longrun
     from mcgtools.stats import discharge_rate
-    from mcgtools.tables import read_table
+    from mcgtools.tables import read_table, read_variants
 except ImportError:
     sys.exit("run_paper.py: run it with .venv/bin/python (scripts/setup makes it) or with PYTHONPATH=scripts")
 
@@ -70,17 +70,9 @@ def run(args):
         print("%s: discharged for %.3f s" % (name, t), flush=True)
 
 
-def committed_rows(path):
-    """paper.csv's rows as committed, by variant"""
-    if not os.path.exists(path):
-        return {}
-    with open(path) as f:
-        return dict((r["variant"], r) for r in csv.DictReader(l for l in f if not l.startswith("#")))
-
-
 def collect(args):
     rows = []
-    before = committed_rows(os.path.join(HERE, "paper.csv"))
+    before = read_variants(os.path.join(HERE, "paper.csv"))  # as committed
     for name, (label, var, lmin) in VARIANTS.items():
         d = os.path.join(RUNS, name, "discharge.txt")
         if not os.path.exists(d):
